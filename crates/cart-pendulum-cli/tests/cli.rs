@@ -1,0 +1,164 @@
+//! The CLI as a user runs it: CSV on stdout, one-line errors with exit status 2.
+
+use cart_pendulum::{experiment, Integrator};
+use std::process::{Command, Output};
+
+fn cli(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_cart-pendulum"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn rows(stdout: &[u8]) -> Vec<[f64; 5]> {
+    let text = std::str::from_utf8(stdout).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("t,x,theta,xdot,thetadot"));
+    lines
+        .map(|line| {
+            let v: Vec<f64> = line.split(',').map(|s| s.parse().unwrap()).collect();
+            [v[0], v[1], v[2], v[3], v[4]]
+        })
+        .collect()
+}
+
+#[test]
+fn preset_2_under_the_reports_euler_prints_every_sample_exactly_as_the_library_computes_it() {
+    let out = cli(&["simulate", "--preset", "2", "--integrator", "seed-euler"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let printed = rows(&out.stdout);
+    let expected: Vec<[f64; 5]> = experiment(2)
+        .unwrap()
+        .config
+        .trajectory()
+        .unwrap()
+        .map(|s| s.to_row())
+        .collect();
+    assert_eq!(printed.len(), 20_001);
+    // Round-trip precision: the parsed text equals the computed numbers to the bit.
+    assert_eq!(printed, expected);
+}
+
+#[test]
+fn every_k_keeps_t_zero_and_the_last_step_even_when_k_does_not_divide_the_run() {
+    let out = cli(&["simulate", "--preset", "1", "--every", "3000"]);
+    assert!(out.status.success());
+    let times: Vec<f64> = rows(&out.stdout).iter().map(|r| r[0]).collect();
+    assert_eq!(times, [0.0, 3.0, 6.0, 9.0, 12.0, 15.0, 18.0, 20.0]);
+}
+
+#[test]
+fn flags_override_the_preset_and_the_default_integrator_is_rk4() {
+    let out = cli(&[
+        "simulate",
+        "--preset",
+        "3",
+        "--m2",
+        "1",
+        "--duration",
+        "0.5",
+        "--dt",
+        "0.01",
+        "--theta0",
+        "-0.5",
+    ]);
+    assert!(out.status.success());
+    let mut config = experiment(3).unwrap().config;
+    config.params.m2 = 1.0;
+    config.duration = 0.5;
+    config.dt = 0.01;
+    config.initial.q.y = -0.5;
+    config.integrator = Integrator::Rk4;
+    let expected: Vec<[f64; 5]> = config.trajectory().unwrap().map(|s| s.to_row()).collect();
+    assert_eq!(rows(&out.stdout), expected);
+}
+
+fn assert_usage_error(args: &[&str], must_mention: &[&str]) {
+    let out = cli(args);
+    assert_eq!(out.status.code(), Some(2), "{args:?}");
+    assert!(out.stdout.is_empty(), "{args:?} printed to stdout");
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
+    for word in must_mention {
+        assert!(stderr.contains(word), "{args:?}: {stderr:?} lacks {word:?}");
+    }
+}
+
+#[test]
+fn bad_values_give_one_line_naming_the_flag_and_range_with_exit_status_2() {
+    assert_usage_error(&["simulate", "--m2", "-1"], &["--m2", "0 < m2 ≤ 1000 kg"]);
+    assert_usage_error(&["simulate", "--dt", "0"], &["--dt", "dt ≤ 0.1 s"]);
+    assert_usage_error(&["simulate", "--l", "nan"], &["--l", "rod length"]);
+    assert_usage_error(&["simulate", "--b-cart", "-2"], &["--b-cart", "N·s/m"]);
+    assert_usage_error(&["simulate", "--duration", "1e9"], &["--duration"]);
+    assert_usage_error(
+        &["simulate", "--dt", "0.00001", "--duration", "600"],
+        &["--duration", "at most 1000000"],
+    );
+    assert_usage_error(&["simulate", "--m1", "heavy"], &["--m1", "heavy"]);
+    assert_usage_error(
+        &["simulate", "--integrator", "euler"],
+        &["--integrator", "seed-euler"],
+    );
+    assert_usage_error(&["simulate", "--waveform", "tan"], &["--waveform", "sin"]);
+    assert_usage_error(&["simulate", "--preset", "5"], &["--preset", "5"]);
+    assert_usage_error(&["simulate", "--every", "0"], &["--every"]);
+    assert_usage_error(&["simulate", "--bogus"], &["--bogus"]);
+    assert_usage_error(&["frobnicate"], &["frobnicate"]);
+}
+
+#[test]
+fn help_documents_every_parameter_with_its_unit() {
+    let out = cli(&["simulate", "--help"]);
+    assert!(out.status.success());
+    let help = String::from_utf8(out.stdout).unwrap();
+    for needle in [
+        "--m1",
+        "(kg)",
+        "--l",
+        "(m)",
+        "--g",
+        "(m/s²)",
+        "--amplitude",
+        "(N)",
+        "--frequency",
+        "(Hz)",
+        "--phase",
+        "(rad)",
+        "--theta0",
+        "--thetadot0",
+        "(rad/s)",
+        "--dt",
+        "(s)",
+        "--every",
+        "--preset",
+        "seed-euler",
+    ] {
+        assert!(help.contains(needle), "help lacks {needle}");
+    }
+}
+
+#[test]
+fn a_diverging_run_keeps_its_rows_and_says_when_it_diverged() {
+    let out = cli(&[
+        "simulate",
+        "--preset",
+        "1",
+        "--integrator",
+        "seed-euler",
+        "--dt",
+        "0.1",
+        "--every",
+        "50",
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert!(stderr.contains("diverged at t = "), "{stderr}");
+    let printed = rows(&out.stdout);
+    assert!(printed.len() >= 2);
+    assert!(printed.iter().flatten().all(|v| v.is_finite()));
+}

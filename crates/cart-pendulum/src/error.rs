@@ -1,0 +1,116 @@
+//! Typed configuration errors that name the field and its allowed range.
+
+use core::fmt;
+
+/// The allowed values of one numeric input field: `min ≤ v ≤ max` (or `min < v` when
+/// `min_exclusive`), always finite.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FieldRange {
+    /// The field's name as the CLI, the JS config and the URL spell it (`m1`, `dt`, …).
+    pub field: &'static str,
+    /// What the field is, in words (`cart mass`).
+    pub meaning: &'static str,
+    /// SI unit shown with the range (`kg`); empty for dimensionless fields.
+    pub unit: &'static str,
+    /// Lower bound.
+    pub min: f64,
+    /// Whether the lower bound itself is excluded (masses must be strictly positive).
+    pub min_exclusive: bool,
+    /// Upper bound, inclusive.
+    pub max: f64,
+}
+
+impl FieldRange {
+    /// Whether `value` is finite and inside the range.
+    pub fn contains(&self, value: f64) -> bool {
+        let above_min = if self.min_exclusive {
+            value > self.min
+        } else {
+            value >= self.min
+        };
+        value.is_finite() && above_min && value <= self.max
+    }
+
+    /// `Ok(value)` when inside the range, else the error naming this field.
+    pub fn check(&self, value: f64) -> Result<f64, ConfigError> {
+        if self.contains(value) {
+            Ok(value)
+        } else {
+            Err(ConfigError::OutOfRange {
+                range: *self,
+                value,
+            })
+        }
+    }
+}
+
+impl fmt::Display for FieldRange {
+    /// Writes the range as `0 < m1 ≤ 1000 kg`.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let lower = if self.min_exclusive { "<" } else { "≤" };
+        write!(f, "{} {} {} ≤ {}", self.min, lower, self.field, self.max)?;
+        if !self.unit.is_empty() {
+            write!(f, " {}", self.unit)?;
+        }
+        Ok(())
+    }
+}
+
+/// Why a configuration was refused. Every message names the field and what it accepts.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ConfigError {
+    /// A number outside its field's range (non-finite numbers included).
+    OutOfRange {
+        /// The field's range, which also names the field.
+        range: FieldRange,
+        /// The refused value.
+        value: f64,
+    },
+    /// An integrator name that is not one of [`crate::Integrator::ALL`].
+    UnknownIntegrator,
+    /// A waveform name other than `sin` or `cos`.
+    UnknownWaveform,
+    /// The run would hold more than [`crate::MAX_SAMPLES`] samples.
+    TooManySamples {
+        /// Samples the run would hold: `duration / dt + 1`.
+        samples: f64,
+    },
+}
+
+impl ConfigError {
+    /// The name of the field at fault (`m2`, `integrator`, `duration`, …).
+    pub fn field(&self) -> &'static str {
+        match self {
+            ConfigError::OutOfRange { range, .. } => range.field,
+            ConfigError::UnknownIntegrator => "integrator",
+            ConfigError::UnknownWaveform => "waveform",
+            ConfigError::TooManySamples { .. } => "duration",
+        }
+    }
+}
+
+impl fmt::Display for ConfigError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ConfigError::OutOfRange { range, value } => {
+                write!(
+                    f,
+                    "{} ({}) = {} is out of range: allowed is {}",
+                    range.field, range.meaning, value, range
+                )
+            }
+            ConfigError::UnknownIntegrator => f.write_str(
+                "integrator must be one of \"seed-euler\", \"semi-implicit-euler\", \"rk4\", \"dopri5\"",
+            ),
+            ConfigError::UnknownWaveform => f.write_str("waveform must be \"sin\" or \"cos\""),
+            ConfigError::TooManySamples { samples } => write!(
+                f,
+                "duration / dt gives {} samples: allowed is at most {} (shorten duration or raise dt)",
+                samples,
+                crate::MAX_SAMPLES
+            ),
+        }
+    }
+}
+
+impl core::error::Error for ConfigError {}

@@ -1,0 +1,58 @@
+//! Dynamics of a cart with a free pendulum, as derived in the BMED436 course report and
+//! specified in `SPEC.md`.
+//!
+//! # Conventions
+//!
+//! - SI units everywhere: metres, kilograms, seconds, newtons. Angles are in **radians**;
+//!   forcing frequency is in **hertz** (`f(t) = A sin(2π ν t + φ)`).
+//! - `x` is the cart position, positive to the right. `θ` is the rod angle from the
+//!   *downward* vertical; `θ > 0` puts the bob to the right of the pivot
+//!   (`x_p = x + l sin θ`, `y_p = y − l cos θ`).
+//! - The generalised coordinates are `q = [x, θ]` ([`glam::DVec2`]: `.x` is the cart
+//!   position, `.y` is the angle). The generalised force is `τ = [f, 0]` plus viscous
+//!   damping `[−b_cart ẋ, −b_pivot θ̇]` (both zero in the report's model).
+//! - The equation of motion is the report's equation (25), `τ = M q̈ + C (q̇ ⊙ q̇) + G`; see
+//!   [`CartPendulum::mass_matrix`], [`CartPendulum::centrifugal_matrix`] and
+//!   [`CartPendulum::gravity_vector`].
+//! - Potential energy is zero with the bob hanging straight down (the report's constant
+//!   `m1 g l` is dropped: it changes no force).
+//!
+//! # No `std`
+//!
+//! The crate is `#![no_std]` and never allocates: math goes through `libm` (also inside
+//! glam), so a run gives bit-identical numbers natively and in WebAssembly. Simulations
+//! write into a caller's buffer or yield samples from an iterator ([`Trajectory`]).
+//!
+//! # Example
+//!
+//! ```
+//! use cart_pendulum::{experiment, Integrator};
+//!
+//! let mut config = experiment(2).unwrap().config;
+//! config.integrator = Integrator::Rk4;
+//! let last = config.trajectory().unwrap().last().unwrap();
+//! assert!((last.t - 20.0).abs() < 1e-12);
+//! assert!(last.state.q.x > 0.0); // experiment 2: the cart ends up to the right
+//! ```
+#![no_std]
+#![warn(missing_docs)]
+
+mod analysis;
+mod config;
+mod dynamics;
+mod error;
+mod forcing;
+mod integrate;
+mod presets;
+mod state;
+
+pub use analysis::{count_direction_reversals, ReversalCounter};
+pub use config::{limits, Config, Trajectory, DIVERGENCE_LIMIT, MAX_SAMPLES};
+pub use dynamics::{CartPendulum, Parameters};
+pub use error::{ConfigError, FieldRange};
+pub use forcing::{Forcing, Waveform};
+pub use integrate::{Dopri5Tolerances, Integrator};
+pub use presets::{experiment, Experiment, EXPERIMENT_NUMBERS};
+pub use state::{Sample, State};
+
+pub use glam::{DMat2, DVec2};
