@@ -176,6 +176,9 @@ const D7: f64 = 69997945.0 / 29380423.0;
 const DOPRI5_MIN_STEP_S: f64 = 1e-12;
 /// The largest adaptive step (s): keeps the error estimate honest against fast forcing.
 const DOPRI5_MAX_STEP_S: f64 = 0.05;
+/// Step attempts allowed per output sample. A stiff set-up would otherwise grind through
+/// millions of tiny steps and freeze the page; past this it is reported as divergence.
+const DOPRI5_MAX_ATTEMPTS_PER_SAMPLE: u32 = 500;
 
 /// The adaptive Dormand–Prince integrator's state between accepted steps.
 #[derive(Clone, Copy, Debug)]
@@ -227,15 +230,17 @@ impl Dopri5 {
     }
 
     /// Advances with accepted steps until `t` is covered, then interpolates the state at `t`.
-    /// `None` when the step size collapses or the state stops being finite.
+    /// `None` when the step size collapses, the step budget runs out, or the state stops
+    /// being finite.
     pub(crate) fn state_at(
         &mut self,
         model: &CartPendulum,
         forcing: &Forcing,
         t: f64,
     ) -> Option<State> {
+        let mut attempts_left = DOPRI5_MAX_ATTEMPTS_PER_SAMPLE;
         while self.t_end() < t {
-            self.step(model, forcing)?;
+            self.step(model, forcing, &mut attempts_left)?;
         }
         if self.h_done == 0.0 {
             return Some(self.y);
@@ -246,15 +251,21 @@ impl Dopri5 {
         Some(r1 + (r2 + (r3 + (r4 + r5 * s1) * s) * s1) * s)
     }
 
-    fn step(&mut self, model: &CartPendulum, forcing: &Forcing) -> Option<()> {
+    fn step(
+        &mut self,
+        model: &CartPendulum,
+        forcing: &Forcing,
+        attempts_left: &mut u32,
+    ) -> Option<()> {
         let t = self.t_end();
         let y = self.y;
         let k1 = self.k_last;
         let mut h = self.h_next;
         loop {
-            if h.is_nan() || h < DOPRI5_MIN_STEP_S {
+            if h.is_nan() || h < DOPRI5_MIN_STEP_S || *attempts_left == 0 {
                 return None;
             }
+            *attempts_left -= 1;
             let f = |dt: f64, s: State| derivative(model, forcing, t + dt, &s);
             let k2 = f(C2 * h, y + k1 * (A21 * h));
             let k3 = f(C3 * h, y + (k1 * A31 + k2 * A32) * h);
