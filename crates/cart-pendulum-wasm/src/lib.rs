@@ -1,0 +1,86 @@
+//! WebAssembly binding of the [`cart_pendulum`] core for the browser page.
+//!
+//! The physics stays in the core; this crate converts a plain JS config object into a
+//! [`cart_pendulum::Config`], runs it, keeps the result on the Rust side (like the
+//! Rust-and-WebAssembly book's game of life, the `Simulator` owns its state) and draws the
+//! report's scene into a 2D canvas.
+//!
+//! Build with `wasm-pack build crates/cart-pendulum-wasm --target web --release`.
+//!
+//! # JS API
+//!
+//! ```js
+//! import init, { Simulator, Scene, presets, integrators, limits, defaultConfig }
+//!   from "./pkg/cart_pendulum_wasm.js";
+//! await init();
+//!
+//! const sim = new Simulator({ m2: 1, waveform: "cos" }); // every field optional
+//! const rows = sim.run(20);      // Float64Array, rows [t, x, θ, ẋ, θ̇], one per Δt incl. t = 0
+//! sim.run();                     // uses config.duration (default 20 s)
+//! sim.rows();                    // Float64Array: copy of the last run's rows
+//! sim.forces();                  // Float64Array: f(t) (N) at each sample of the last run
+//! sim.sampleCount();             // rows in the last run
+//! sim.divergedAt();              // number (s) or undefined
+//! sim.divergenceMessage();       // "the integrator diverged at t = … s; lower Δt or choose RK4" or undefined
+//! sim.config();                  // the full resolved config, same shape as the input
+//! sim.scene();                   // Scene framed to the whole last run
+//! sim.drawFrame(ctx, i, cssWidth, cssHeight, devicePixelRatio); // draws sample i of the last run
+//!
+//! const scene = new Scene(l, xMin, xMax, forceMax);
+//! scene.draw(ctx, cssWidth, cssHeight, devicePixelRatio, x, theta, force);
+//! scene.bobPixel(cssWidth, cssHeight, x, theta);   // Float64Array [px, py] in CSS pixels
+//! scene.toPixel(cssWidth, cssHeight, wx, wy);      // any world point (m) to CSS pixels
+//! scene.pixelsPerMetre(cssWidth, cssHeight);
+//!
+//! presets();       // [{ number, figure, label, lesson, config }] for experiments 1–4
+//! integrators();   // [{ name: "seed-euler", label: "Report's Euler (faithful)" }, …]
+//! limits();        // { m1: { field, meaning, unit, min, max, minExclusive, text }, … }
+//! defaultConfig(); // the report's defaults (experiment 2 under RK4)
+//! ```
+//!
+//! ## The config object
+//!
+//! Fields, all optional, SI units, radians, hertz; missing, `undefined` or `null` means the
+//! report's default ([`cart_pendulum::Config::default`]): `m1` (1 kg), `m2` (0.3 kg), `l`
+//! (0.5 m), `g` (9.81 m/s²), `b_cart` (0), `b_pivot` (0), `amplitude` (2 N), `frequency`
+//! (0.5 Hz), `phase` (0 rad), `waveform` (`"sin"` | `"cos"`), `x0`, `theta0`, `xdot0`,
+//! `thetadot0` (all 0), `dt` (0.001 s), `duration` (20 s), `integrator` (`"seed-euler"` |
+//! `"semi-implicit-euler"` | `"rk4"` | `"dopri5"`, default `"rk4"`).
+//!
+//! ## Errors
+//!
+//! A bad config or duration throws a JS `Error` whose message names the field and its
+//! allowed range (the core's [`cart_pendulum::ConfigError`] text, e.g.
+//! `m1 (cart mass) = -1 is out of range: allowed is 0 < m1 ≤ 1000 kg`) and whose `field`
+//! property is the field's name. Unknown fields, wrong types and non-objects are errors
+//! too. Nothing the caller passes can trap the module: the release build aborts on panic,
+//! so the binding never unwraps or indexes on user input.
+//!
+//! ## Drawing
+//!
+//! The scene follows SPEC's "report's pictures": track `y = 0`, cart `W × H` centred at
+//! `(x, d + H/2)`, wheels of diameter `d` with left edges at `x − 2d` and `x + d`, rod from
+//! the cart centre to a black bob of radius `r`, with `H = l/4`, `W = 2.5 l/4`,
+//! `r = 0.15 l/4`, `d = 0.5 l/4`; view `[min x − l − d, max x + l + d]` ×
+//! `[d + H/2 − l − d, d + H/2 + l + d]` at equal scales, centred in the canvas; plus an
+//! arrow from the cart centre, length ∝ f (0.9 l at the run's largest |f|). The caller sizes
+//! the backing store as CSS size × devicePixelRatio and passes both, so lines stay crisp.
+#![warn(missing_docs)]
+
+mod input;
+mod output;
+mod scene;
+mod simulator;
+
+pub use output::{default_config, integrators, limits, presets};
+pub use scene::{Scene, SceneGeometry};
+pub use simulator::Simulator;
+
+use wasm_bindgen::prelude::*;
+
+/// Installs the panic hook once, when the module is instantiated.
+#[wasm_bindgen(start)]
+fn start() {
+    // A panic would be a bug (user input never panics); this makes its message visible.
+    console_error_panic_hook::set_once();
+}

@@ -1,0 +1,171 @@
+//! The `Simulator` class: one config, the rows of its last run, kept on the Rust side.
+
+use crate::input::{config_error, field_error, number, parse_config};
+use crate::output::config_to_js;
+use crate::scene::Scene;
+use cart_pendulum::{limits, Config};
+use js_sys::Float64Array;
+use wasm_bindgen::prelude::*;
+use web_sys::CanvasRenderingContext2d;
+
+/// Numbers per row: `t, x, θ, ẋ, θ̇`.
+const ROW: usize = 5;
+
+/// A validated config and the result of its last run.
+#[wasm_bindgen]
+pub struct Simulator {
+    config: Config,
+    rows: Vec<f64>,
+    forces: Vec<f64>,
+    diverged_at: Option<f64>,
+    /// Framing of the last run, cached because every animation frame needs it.
+    scene: Scene,
+}
+
+#[wasm_bindgen]
+impl Simulator {
+    /// Validates `config` (a plain object, every field optional; see the crate docs).
+    /// Throws an `Error` naming the first bad field and its allowed range.
+    #[wasm_bindgen(constructor)]
+    pub fn new(
+        #[wasm_bindgen(unchecked_optional_param_type = "object")] config: Option<JsValue>,
+    ) -> Result<Simulator, JsValue> {
+        let config = parse_config(&config.unwrap_or(JsValue::UNDEFINED))?;
+        let x0 = config.initial.q.x;
+        Ok(Simulator {
+            config,
+            rows: Vec::new(),
+            forces: Vec::new(),
+            diverged_at: None,
+            scene: Scene::new(config.params.l, x0, x0, 0.0),
+        })
+    }
+
+    /// Runs for `duration` seconds (the config's `duration` when omitted) and returns the
+    /// rows `[t, x, θ, ẋ, θ̇]`, one per Δt step including `t = 0`. A diverging run returns
+    /// the rows up to its last good sample and sets [`Simulator::diverged_at`]. On error
+    /// the previous run is kept.
+    pub fn run(
+        &mut self,
+        #[wasm_bindgen(unchecked_optional_param_type = "number")] duration: Option<JsValue>,
+    ) -> Result<Float64Array, JsValue> {
+        let mut config = self.config;
+        let duration = duration.unwrap_or(JsValue::UNDEFINED);
+        config.duration = number(&limits::DURATION, &duration, config.duration)?;
+        config.validate().map_err(config_error)?;
+        let len = (config.steps() + 1) * ROW;
+        let mut rows = core::mem::take(&mut self.rows);
+        rows.clear();
+        // Up to MAX_SAMPLES rows (40 MB): ask rather than let a failed allocation abort.
+        if rows.try_reserve_exact(len).is_err() {
+            self.rows = rows;
+            return Err(field_error(
+                "duration",
+                "not enough memory for this run: shorten duration or raise dt",
+            ));
+        }
+        rows.resize(len, 0.0);
+        let (count, trajectory) = match config.write_rows(&mut rows) {
+            Ok(done) => done,
+            Err(e) => {
+                self.rows = rows;
+                return Err(config_error(e));
+            }
+        };
+        rows.truncate(count * ROW);
+        self.forces.clear();
+        self.forces.extend(
+            rows.chunks_exact(ROW)
+                .map(|row| config.forcing.force_n(row[0])),
+        );
+        self.rows = rows;
+        self.diverged_at = trajectory.diverged_at();
+        self.config = config;
+        self.scene = self.frame_run();
+        Ok(self.rows())
+    }
+
+    /// A copy of the last run's rows (empty before the first run).
+    pub fn rows(&self) -> Float64Array {
+        Float64Array::from(&self.rows[..])
+    }
+
+    /// The force f(t) (N) at each sample of the last run.
+    pub fn forces(&self) -> Float64Array {
+        Float64Array::from(&self.forces[..])
+    }
+
+    /// Rows in the last run.
+    #[wasm_bindgen(js_name = sampleCount)]
+    pub fn sample_count(&self) -> usize {
+        self.rows.len() / ROW
+    }
+
+    /// When the last run diverged (s), or `undefined` if it completed.
+    #[wasm_bindgen(js_name = divergedAt)]
+    pub fn diverged_at(&self) -> Option<f64> {
+        self.diverged_at
+    }
+
+    /// The message the page shows for a diverged run, or `undefined`.
+    #[wasm_bindgen(js_name = divergenceMessage)]
+    pub fn divergence_message(&self) -> Option<String> {
+        // Grid times are i·Δt and can print as 3.4560000000000004; a µs is plenty.
+        let t = self.diverged_at.map(|t| (t * 1e6).round() / 1e6)?;
+        Some(format!(
+            "the integrator diverged at t = {t} s; lower Δt or choose RK4"
+        ))
+    }
+
+    /// The full resolved config as a plain object (the same fields the constructor takes).
+    pub fn config(&self) -> JsValue {
+        config_to_js(&self.config)
+    }
+
+    /// A scene framed to the whole last run (or to the initial state before any run).
+    pub fn scene(&self) -> Scene {
+        self.scene
+    }
+
+    /// Draws sample `index` of the last run (clamped to the run) into `ctx`, framed to the
+    /// whole run; see [`Scene::draw`] for the size arguments.
+    #[wasm_bindgen(js_name = drawFrame)]
+    pub fn draw_frame(
+        &self,
+        ctx: &CanvasRenderingContext2d,
+        index: f64,
+        css_width: f64,
+        css_height: f64,
+        pixel_ratio: f64,
+    ) {
+        let last = self.sample_count().saturating_sub(1);
+        // `as` saturates NaN and negatives to 0, so any number is a valid index here.
+        let i = (index.round() as usize).min(last);
+        let (x, theta) = self
+            .rows
+            .get(i * ROW..i * ROW + ROW)
+            .map_or((self.config.initial.q.x, self.config.initial.q.y), |r| {
+                (r[1], r[2])
+            });
+        let force = self.forces.get(i).copied().unwrap_or(0.0);
+        self.scene
+            .draw(ctx, css_width, css_height, pixel_ratio, x, theta, force);
+    }
+}
+
+impl Simulator {
+    /// The view that frames every cart position of the last run.
+    fn frame_run(&self) -> Scene {
+        let xs = self.rows.chunks_exact(ROW).map(|row| row[1]);
+        let (lo, hi) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
+            (lo.min(x), hi.max(x))
+        });
+        let (lo, hi) = if lo <= hi {
+            (lo, hi)
+        } else {
+            (self.config.initial.q.x, self.config.initial.q.x)
+        };
+        let force_max = self.forces.iter().fold(0.0_f64, |m, f| m.max(f.abs()));
+        Scene::new(self.config.params.l, lo, hi, force_max)
+    }
+}
