@@ -1,0 +1,281 @@
+//! `cargo xtask test`: every check the project has, in the order CI runs them,
+//! stopping at the first failure and naming it.
+
+use std::fs;
+use std::net::{Ipv4Addr, SocketAddr};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use anyhow::{bail, Context, Result};
+
+use crate::{cmd, dist, serve, tools, Repo};
+
+/// A named step of the test run.
+type Step = (&'static str, fn(&Repo) -> Result<()>);
+
+/// Cheap, local checks first, so a formatting slip fails in seconds, not after a browser run.
+const STEPS: &[Step] = &[
+    ("ensure tools", |repo| {
+        tools::ensure(repo, tools::Needs::TEST)
+    }),
+    ("cargo fmt --all --check", fmt),
+    ("clippy (workspace, native)", clippy_native),
+    ("clippy (wasm crates, wasm32)", clippy_wasm),
+    ("cargo test --workspace", test_native),
+    (
+        "no_std build (cart-pendulum, thumbv7em-none-eabihf)",
+        no_std,
+    ),
+    ("wasm-bindgen tests (headless Chromium)", test_wasm),
+    ("dist", dist::run),
+    ("e2e tests (node --test, headless Chromium)", e2e),
+];
+
+/// Chromium flags for a root user on a machine without a display or outside network.
+const CHROMIUM_ARGS: &[&str] = &[
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+];
+
+/// Per-test limit for e2e tests: generous for a page run on 2 cores, finite for a hang.
+const E2E_TEST_TIMEOUT: &str = "--test-timeout=180000";
+
+/// Runs all steps; the error names the first that failed.
+pub fn run(repo: &Repo) -> Result<()> {
+    for (i, (name, step)) in STEPS.iter().enumerate() {
+        println!("\n==> {name}");
+        if let Err(err) = step(repo) {
+            bail!("step {}/{} `{name}` failed: {err:#}", i + 1, STEPS.len());
+        }
+    }
+    println!("\n==> all {} steps passed", STEPS.len());
+    Ok(())
+}
+
+fn cargo(repo: &Repo, args: &[&str]) -> Command {
+    let mut c = Command::new("cargo");
+    c.args(args).current_dir(&repo.root);
+    c
+}
+
+fn fmt(repo: &Repo) -> Result<()> {
+    cmd::run(&mut cargo(repo, &["fmt", "--all", "--check"]))
+}
+
+fn clippy_native(repo: &Repo) -> Result<()> {
+    cmd::run(&mut cargo(
+        repo,
+        &[
+            "clippy",
+            "--workspace",
+            "--all-targets",
+            "--",
+            "-D",
+            "warnings",
+        ],
+    ))
+}
+
+fn clippy_wasm(repo: &Repo) -> Result<()> {
+    for (package, dir) in repo.wasm_crates() {
+        if !dir.join("Cargo.toml").is_file() {
+            println!("note: {} does not exist yet; skipping", dir.display());
+            continue;
+        }
+        cmd::run(&mut cargo(
+            repo,
+            &[
+                "clippy",
+                "-p",
+                package,
+                "--target",
+                "wasm32-unknown-unknown",
+                "--all-targets",
+                "--",
+                "-D",
+                "warnings",
+            ],
+        ))?;
+    }
+    Ok(())
+}
+
+fn test_native(repo: &Repo) -> Result<()> {
+    cmd::run(&mut cargo(repo, &["test", "--workspace"]))
+}
+
+fn no_std(repo: &Repo) -> Result<()> {
+    // A target with no std at all: any std use in the crate or its deps fails to link.
+    cmd::run(&mut cargo(
+        repo,
+        &[
+            "build",
+            "-p",
+            "cart-pendulum",
+            "--target",
+            "thumbv7em-none-eabihf",
+        ],
+    ))
+}
+
+/// Whether any Rust source of the crate mentions `wasm_bindgen_test`.
+fn has_wasm_tests(dir: &Path) -> bool {
+    let Ok(entries) = fs::read_dir(dir) else {
+        return false;
+    };
+    entries.flatten().any(|entry| {
+        let path = entry.path();
+        if path.is_dir() {
+            path.file_name().is_none_or(|n| n != "target") && has_wasm_tests(&path)
+        } else {
+            path.extension().is_some_and(|e| e == "rs")
+                && fs::read_to_string(&path).is_ok_and(|s| s.contains("wasm_bindgen_test"))
+        }
+    })
+}
+
+/// Version of a package as locked in Cargo.lock.
+fn locked_version(repo: &Repo, package: &str) -> Option<String> {
+    let lock = fs::read_to_string(repo.root.join("Cargo.lock")).ok()?;
+    let mut lines = lock.lines();
+    while let Some(line) = lines.next() {
+        if line.trim() == format!("name = \"{package}\"") {
+            let version = lines.next()?.trim().strip_prefix("version = \"")?;
+            return Some(version.trim_end_matches('"').to_owned());
+        }
+    }
+    None
+}
+
+fn webdriver_json(repo: &Repo) -> Result<PathBuf> {
+    let args: Vec<String> = CHROMIUM_ARGS.iter().map(|a| format!("\"{a}\"")).collect();
+    let json = format!(
+        "{{\n  \"goog:chromeOptions\": {{\n    \"binary\": \"{}\",\n    \"args\": [{}]\n  }}\n}}\n",
+        tools::CHROMIUM,
+        args.join(", ")
+    );
+    let dir = repo.root.join("target/xtask");
+    fs::create_dir_all(&dir)?;
+    let path = dir.join("webdriver.json");
+    fs::write(&path, json).with_context(|| format!("writing {}", path.display()))?;
+    Ok(path)
+}
+
+fn test_wasm(repo: &Repo) -> Result<()> {
+    let crates: Vec<_> = repo
+        .wasm_crates()
+        .into_iter()
+        .filter(|(_, dir)| {
+            let found = dir.join("Cargo.toml").is_file() && has_wasm_tests(dir);
+            if !found {
+                println!(
+                    "note: {} has no wasm_bindgen_test tests; skipping",
+                    dir.display()
+                );
+            }
+            found
+        })
+        .collect();
+    if crates.is_empty() {
+        return Ok(());
+    }
+    match locked_version(repo, "wasm-bindgen") {
+        Some(v) if v == tools::WASM_BINDGEN_VERSION => {}
+        found => bail!(
+            "Cargo.lock has wasm-bindgen {}, but the test runner is {}; pin the crate to ={}",
+            found.as_deref().unwrap_or("(none)"),
+            tools::WASM_BINDGEN_VERSION,
+            tools::WASM_BINDGEN_VERSION
+        ),
+    }
+    let webdriver = webdriver_json(repo)?;
+    for (package, _) in crates {
+        // cargo test directly, not `wasm-pack test`: nothing here may try a download.
+        // `--tests` leaves doc tests to the native run; the wasm runner cannot execute them.
+        cmd::run(
+            cargo(
+                repo,
+                &[
+                    "test",
+                    "-p",
+                    package,
+                    "--target",
+                    "wasm32-unknown-unknown",
+                    "--tests",
+                ],
+            )
+            .env(
+                "CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER",
+                "wasm-bindgen-test-runner",
+            )
+            .env("WASM_BINDGEN_USE_BROWSER", "1")
+            .env("CHROMEDRIVER", tools::CHROMEDRIVER)
+            .env("WASM_BINDGEN_TEST_WEBDRIVER_JSON", &webdriver),
+        )?;
+    }
+    Ok(())
+}
+
+/// `*.test.mjs` files under `dir`, sorted, so the run order is stable.
+fn e2e_files(dir: &Path) -> Vec<PathBuf> {
+    let mut found = Vec::new();
+    let Ok(entries) = fs::read_dir(dir) else {
+        return found;
+    };
+    for entry in entries.flatten() {
+        let path = entry.path();
+        if path.is_dir() {
+            found.extend(e2e_files(&path));
+        } else if path.to_string_lossy().ends_with(".test.mjs") {
+            found.push(path);
+        }
+    }
+    found.sort();
+    found
+}
+
+fn e2e(repo: &Repo) -> Result<()> {
+    let files = e2e_files(&repo.root.join("tests/e2e"));
+    if files.is_empty() {
+        println!("note: no tests/e2e/*.test.mjs yet; skipping");
+        return Ok(());
+    }
+    if !repo.has_wasm_crate() {
+        println!("note: crates/cart-pendulum-wasm does not exist yet, so there is no page to test; skipping");
+        return Ok(());
+    }
+    let server = serve::start(
+        &repo.dist(),
+        SocketAddr::from((Ipv4Addr::LOCALHOST, 0)),
+        false,
+    )?;
+    let url = format!("http://{}/", server.addr());
+    println!("serving dist/ at {url}");
+    // Node 20's runner takes files, not globs, so pass them explicitly. A failed test
+    // that leaves a browser open must not keep the run alive until CI's time limit:
+    // each test gets a timeout, and each file's process exits when its tests are done.
+    let result = cmd::run(
+        Command::new("node")
+            .args([
+                "--test",
+                "--test-concurrency=1",
+                "--test-force-exit",
+                E2E_TEST_TIMEOUT,
+            ])
+            .args(
+                files
+                    .iter()
+                    .map(|f| f.strip_prefix(&repo.root).unwrap_or(f)),
+            )
+            .current_dir(&repo.root)
+            .env("CART_PENDULUM_URL", &url)
+            .env("CHROMIUM", tools::CHROMIUM),
+    );
+    server.stop();
+    result
+}

@@ -1,0 +1,70 @@
+// Shared by the e2e tests: one way to start Debian's Chromium and open a page
+// of the site, so every test sees the same flags and collects the same errors.
+import { chromium } from 'playwright-core';
+
+/** Where `cargo xtask test` serves dist/; set by it, or by hand for a server you started. */
+export const BASE_URL = (() => {
+  const url = process.env.CART_PENDULUM_URL;
+  if (!url) {
+    throw new Error(
+      'CART_PENDULUM_URL is not set: run the e2e tests with `cargo xtask test`, ' +
+        'or start `cargo xtask serve` and set CART_PENDULUM_URL=http://127.0.0.1:8000/',
+    );
+  }
+  return url;
+})();
+
+// As root, without a display, on a network that refuses Google's hosts.
+const ARGS = [
+  '--no-sandbox',
+  '--disable-gpu',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--no-first-run',
+];
+
+/** Starts headless Chromium (Debian's, never a downloaded build). */
+export async function launch() {
+  return chromium.launch({
+    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+    headless: true,
+    args: ARGS,
+  });
+}
+
+// Chromium asks for /favicon.ico by itself, and logs its 404; the site need not have one.
+function isFavicon(url) {
+  return url.endsWith('/favicon.ico');
+}
+
+/**
+ * Opens `path` (relative to BASE_URL) in a new page and returns the page, with
+ * `page.consoleErrors` (console errors, uncaught exceptions, failed requests and
+ * HTTP error responses, as strings), `page.requestedUrls` (every request URL, in
+ * order) and `page.mainResponse` (the navigation's response, for status and headers).
+ */
+export async function openPage(browser, path = '') {
+  const page = await browser.newPage();
+  page.consoleErrors = [];
+  page.requestedUrls = [];
+  // Listeners go on before navigation so errors during load are not missed.
+  page.on('console', (msg) => {
+    if (msg.type() !== 'error') return;
+    const where = msg.location()?.url ?? '';
+    if (isFavicon(where)) return;
+    page.consoleErrors.push(`console: ${msg.text()}${where ? ` (${where})` : ''}`);
+  });
+  page.on('pageerror', (err) => page.consoleErrors.push(`pageerror: ${err.message}`));
+  page.on('request', (req) => page.requestedUrls.push(req.url()));
+  page.on('requestfailed', (req) =>
+    page.consoleErrors.push(`requestfailed: ${req.url()} (${req.failure()?.errorText})`),
+  );
+  page.on('response', (res) => {
+    if (res.status() >= 400 && !isFavicon(res.url())) {
+      page.consoleErrors.push(`http ${res.status()}: ${res.url()}`);
+    }
+  });
+  page.mainResponse = await page.goto(new URL(path, BASE_URL).href);
+  return page;
+}
