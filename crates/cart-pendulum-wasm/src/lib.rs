@@ -25,6 +25,9 @@
 //! sim.config();                  // the full resolved config, same shape as the input
 //! sim.scene();                   // Scene framed to the whole last run
 //! sim.drawFrame(ctx, i, cssWidth, cssHeight, devicePixelRatio); // draws sample i of the last run
+//! sim.energies();              // Float64Array, rows [K, U, E, p, W_f, W_d] (J, J, J, kg·m/s, J, J) per sample
+//! sim.reversals();             // Float64Array: times (s) where ẋ changes sign (zeros skipped)
+//! sim.dynamicsAt(i);           // Float64Array(16) at sample i: M (4, row-major), C (4), G (2), q̈ (2), τ (2), residual (2)
 //!
 //! const scene = new Scene(l, xMin, xMax, forceMax);
 //! scene.draw(ctx, cssWidth, cssHeight, devicePixelRatio, x, theta, force);
@@ -37,6 +40,15 @@
 //! limits();        // { m1: { field, meaning, unit, min, max, minExclusive, text }, … }
 //! defaultConfig(); // the report's defaults (experiment 2 under RK4)
 //! ```
+//!
+//! ## Teaching instruments
+//!
+//! `energies()` integrates the force's work `W_f = ∫ f ẋ dt` and the damping loss
+//! `W_d = ∫ (b_cart ẋ² + b_pivot θ̇²) dt` on the samples with the trapezoidal rule, so
+//! `E − W_f + W_d − E₀` is the integrator's energy error (exactly 0 would be a perfect
+//! integrator; the report's Euler gains ~20 % of E₀ on experiment 1). `dynamicsAt(i)` gives
+//! equation (25) at one sample with `q̈` from the forward dynamics and
+//! `τ = [f − b_cart ẋ, −b_pivot θ̇]`; its residual `τ − (M q̈ + C (q̇ ⊙ q̇) + G)` is rounding.
 //!
 //! ## The config object
 //!
@@ -71,10 +83,11 @@ mod input;
 mod output;
 mod scene;
 mod simulator;
+mod text;
 
 pub use output::{default_config, integrators, limits, presets};
 pub use scene::{Scene, SceneGeometry};
-pub use simulator::Simulator;
+pub use simulator::{Simulator, DYNAMICS_LEN, ENERGY_ROW};
 
 use wasm_bindgen::prelude::*;
 

@@ -123,7 +123,7 @@ pub fn limits() -> JsValue {
                 .set("min", range.min)
                 .set("max", range.max)
                 .set("minExclusive", range.min_exclusive)
-                .set("text", range.to_string())
+                .set("text", crate::text::range_text(range))
                 .done();
             object.set(range.field, limit)
         })

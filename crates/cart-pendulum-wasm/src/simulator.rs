@@ -8,6 +8,9 @@ use js_sys::Float64Array;
 use wasm_bindgen::prelude::*;
 use web_sys::CanvasRenderingContext2d;
 
+mod instruments;
+pub use instruments::{DYNAMICS_LEN, ENERGY_ROW};
+
 /// Numbers per row: `t, x, θ, ẋ, θ̇`.
 const ROW: usize = 5;
 
@@ -110,11 +113,7 @@ impl Simulator {
     /// The message the page shows for a diverged run, or `undefined`.
     #[wasm_bindgen(js_name = divergenceMessage)]
     pub fn divergence_message(&self) -> Option<String> {
-        // Grid times are i·Δt and can print as 3.4560000000000004; a µs is plenty.
-        let t = self.diverged_at.map(|t| (t * 1e6).round() / 1e6)?;
-        Some(format!(
-            "the integrator diverged at t = {t} s; lower Δt or choose RK4"
-        ))
+        self.diverged_at.map(crate::text::divergence_message)
     }
 
     /// The full resolved config as a plain object (the same fields the constructor takes).

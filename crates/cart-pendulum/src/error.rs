@@ -44,15 +44,31 @@ impl FieldRange {
     }
 }
 
+impl FieldRange {
+    /// Writes the range as `0 < m1 ≤ 1000 kg`, each number through `number`.
+    ///
+    /// [`fmt::Display`] prints numbers with Rust's shortest round-trip formatting; a caller
+    /// that must not link float formatting (the wasm binding, to stay small) passes its own.
+    pub fn write_to<W: fmt::Write>(
+        &self,
+        out: &mut W,
+        number: impl Fn(&mut W, f64) -> fmt::Result,
+    ) -> fmt::Result {
+        let lower = if self.min_exclusive { "<" } else { "≤" };
+        number(out, self.min)?;
+        write!(out, " {} {} ≤ ", lower, self.field)?;
+        number(out, self.max)?;
+        if !self.unit.is_empty() {
+            write!(out, " {}", self.unit)?;
+        }
+        Ok(())
+    }
+}
+
 impl fmt::Display for FieldRange {
     /// Writes the range as `0 < m1 ≤ 1000 kg`.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let lower = if self.min_exclusive { "<" } else { "≤" };
-        write!(f, "{} {} {} ≤ {}", self.min, lower, self.field, self.max)?;
-        if !self.unit.is_empty() {
-            write!(f, " {}", self.unit)?;
-        }
-        Ok(())
+        self.write_to(f, |f, v| write!(f, "{v}"))
     }
 }
 
@@ -89,27 +105,40 @@ impl ConfigError {
     }
 }
 
-impl fmt::Display for ConfigError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+impl ConfigError {
+    /// Writes the message, each number through `number` (see [`FieldRange::write_to`]).
+    pub fn write_to<W: fmt::Write>(
+        &self,
+        out: &mut W,
+        number: impl Fn(&mut W, f64) -> fmt::Result,
+    ) -> fmt::Result {
         match self {
             ConfigError::OutOfRange { range, value } => {
-                write!(
-                    f,
-                    "{} ({}) = {} is out of range: allowed is {}",
-                    range.field, range.meaning, value, range
-                )
+                write!(out, "{} ({}) = ", range.field, range.meaning)?;
+                number(out, *value)?;
+                out.write_str(" is out of range: allowed is ")?;
+                range.write_to(out, number)
             }
-            ConfigError::UnknownIntegrator => f.write_str(
+            ConfigError::UnknownIntegrator => out.write_str(
                 "integrator must be one of \"seed-euler\", \"semi-implicit-euler\", \"rk4\", \"dopri5\"",
             ),
-            ConfigError::UnknownWaveform => f.write_str("waveform must be \"sin\" or \"cos\""),
-            ConfigError::TooManySamples { samples } => write!(
-                f,
-                "duration / dt gives {} samples: allowed is at most {} (shorten duration or raise dt)",
-                samples,
-                crate::MAX_SAMPLES
-            ),
+            ConfigError::UnknownWaveform => out.write_str("waveform must be \"sin\" or \"cos\""),
+            ConfigError::TooManySamples { samples } => {
+                out.write_str("duration / dt gives ")?;
+                number(out, *samples)?;
+                write!(
+                    out,
+                    " samples: allowed is at most {} (shorten duration or raise dt)",
+                    crate::MAX_SAMPLES
+                )
+            }
         }
+    }
+}
+
+impl fmt::Display for ConfigError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.write_to(f, |f, v| write!(f, "{v}"))
     }
 }
 
