@@ -1,6 +1,9 @@
 // The page: controls → config → Simulator (Rust/wasm) → plots, scene and readouts.
 import init, { Simulator, presets, integrators, limits } from './pkg/cart_pendulum_wasm.js';
 import { createPlots } from './plots.js';
+import { createTeaching } from './teaching.js';
+import { initPermalink } from './permalink.js';
+import { initExport } from './export.js';
 
 const DEG = 180 / Math.PI;
 // Wall-clock time one animation frame may advance; a tab coming back from the
@@ -16,6 +19,8 @@ const NUMERIC = [
   { field: 'm2', id: 'm2' },
   { field: 'l', id: 'l' },
   { field: 'g', id: 'g' },
+  { field: 'b_cart', id: 'b_cart' },
+  { field: 'b_pivot', id: 'b_pivot' },
   { field: 'amplitude', id: 'amplitude' },
   { field: 'frequency', id: 'frequency' },
   { field: 'phase', id: 'phase', degrees: true },
@@ -77,6 +82,7 @@ function simulate(candidate) {
   app.rows = rows;
   app.forces = sim.forces();
   app.samples = sim.sampleCount();
+  app.teaching.afterRun(); // instruments, compare mode's run B, reversal markers
   updatePlots();
   showDivergence(sim.divergenceMessage());
   const end = lastTime();
@@ -84,6 +90,8 @@ function simulate(candidate) {
   $('scrubber').step = String(app.config.dt);
   app.time = Math.min(app.time, end);
   render();
+  // Permalink and export follow every run (the URL, "CSV of run B").
+  document.dispatchEvent(new CustomEvent('cartpendulum:run'));
 }
 
 function lastTime() {
@@ -103,7 +111,16 @@ function updatePlots() {
   const f = app.forces.slice(0, n);
   app.plotData = { t, x, theta, f };
   app.plots.setData(t, x, theta, f);
+  // uPlot paints in a microtask that setData queues; this one runs after it, so it sees the
+  // plots really redrawn. `cargo xtask bench` reads it through the test hook.
+  queueMicrotask(() => {
+    redrawn.count++;
+    redrawn.at = performance.now();
+  });
 }
+
+/** How many times the plots have been redrawn, and when last (performance.now()). */
+const redrawn = { count: 0, at: 0 };
 
 function showDivergence(message) {
   const box = $('divergence');
@@ -124,9 +141,12 @@ function setError(id, message) {
 
 /** Tries one field change; on failure the message goes next to the control `id`. */
 function commit(id, field, value) {
-  const candidate = { ...app.config, [field]: value };
+  // In compare mode the controls may edit run B instead (teaching.js).
+  const editingB = app.teaching.editingB();
+  const candidate = { ...(editingB ? app.teaching.configB() : app.config), [field]: value };
   try {
-    simulate(candidate);
+    if (editingB) app.teaching.setB(candidate);
+    else simulate(candidate);
   } catch (error) {
     const spec = NUMERIC.find((s) => s.field === field);
     let message = error instanceof Error ? error.message : String(error);
@@ -148,6 +168,13 @@ function showConfig(config) {
   }
   $(`waveform-${config.waveform}`).checked = true;
   $('integrator').value = config.integrator;
+}
+
+/** Sets one field of the run the controls edit from outside them (drag-to-set, its keys). */
+function setField(field, value) {
+  if (commit(field, field, value)) {
+    showConfig(app.teaching.editingB() ? app.teaching.configB() : app.config);
+  }
 }
 
 function clearErrors() {
@@ -207,6 +234,15 @@ function applyPreset(number) {
   const candidate = { ...preset.config, integrator: app.config?.integrator ?? 'rk4' };
   app.time = 0;
   simulate(candidate);
+  clearErrors();
+  showConfig(app.config);
+  markPreset();
+}
+
+/** Makes `config` (any subset of fields; the rest default) the running one, as a link asks. */
+function applyConfig(config) {
+  app.time = 0;
+  simulate(config);
   clearErrors();
   showConfig(app.config);
   markPreset();
@@ -358,7 +394,8 @@ function drawScene(i) {
     canvas.height = h;
   }
   const ctx = canvas.getContext('2d');
-  if (ctx && app.simulator) app.simulator.drawFrame(ctx, i, width, height, ratio);
+  // Framed to both runs in compare mode, with run B as a ghost (teaching.js).
+  if (ctx && app.simulator) app.teaching.drawScene(ctx, i, width, height, ratio);
 }
 
 function render() {
@@ -373,6 +410,7 @@ function render() {
   $('scrubber-value').textContent = `${app.time.toFixed(3)} s`;
   app.plots.setTime(s.t);
   drawScene(s.index);
+  app.teaching.render(s.index);
 }
 
 // ---- start --------------------------------------------------------------------------
@@ -389,7 +427,11 @@ function exposeTestHook() {
     forces: () => app.forces.slice(),
     config: () => ({ ...app.config }),
     playbackTime: () => app.time,
+    // The soak test watches this: wasm memory only grows, so a leak shows as growth.
+    wasmMemoryBytes: () => app.wasm.memory.buffer.byteLength,
     axisLabels: () => app.plots.axisLabels(),
+    teaching: app.teaching.testHook,
+    redrawn: () => ({ ...redrawn }),
     plotData: () => {
       const d = app.plotData;
       return { t: Array.from(d.t), x: Array.from(d.x), theta: Array.from(d.theta), f: Array.from(d.f) };
@@ -398,14 +440,32 @@ function exposeTestHook() {
 }
 
 async function main() {
-  await init();
+  app.wasm = await init();
   app.presets = presets();
   app.plots = createPlots(seek);
   buildMenus();
   applyLimits();
   wireControls();
   wirePlayback();
-  applyPreset(2); // the report's experiment 2, under RK4 (the page's default integrator)
+  app.teaching = createTeaching({
+    app,
+    loadConfig: applyConfig,
+    showConfig,
+    seek,
+    render,
+    pause: () => setPlaying(false),
+    set: setField,
+  });
+  // A link's state wins; without one, the report's experiment 2 under RK4 (the page's default).
+  const link = initPermalink({ Simulator, apply: applyConfig, current: () => app.config });
+  if (!link.restored) applyPreset(2);
+  // The first scene is drawn; `cargo xtask bench` reads this against navigation start.
+  performance.mark('cart-pendulum:first-frame');
+  const exporter = initExport({ simulator: () => app.simulator, config: () => app.config });
+  document.addEventListener('cartpendulum:run', () => {
+    link.changed();
+    exporter.refresh();
+  });
   new ResizeObserver(() => drawScene(sampleIndex(app.time))).observe($('scene'));
   exposeTestHook();
   document.body.dataset.ready = 'true';
