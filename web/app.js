@@ -2,7 +2,7 @@
 import init, { Simulator, presets, integrators, limits } from './pkg/cart_pendulum_wasm.js';
 import { createPlots } from './plots.js';
 import { createTeaching } from './teaching.js';
-import { initPermalink } from './permalink.js';
+import { initPermalink, registerComparePart } from './permalink.js';
 import { initExport } from './export.js';
 
 const DEG = 180 / Math.PI;
@@ -457,11 +457,17 @@ async function main() {
     set: setField,
   });
   // A link's state wins; without one, the report's experiment 2 under RK4 (the page's default).
+  const compareLink = app.teaching.compareLink;
+  if (compareLink) registerComparePart(compareLink, Simulator);
   const link = initPermalink({ Simulator, apply: applyConfig, current: () => app.config });
   if (!link.restored) applyPreset(2);
   // The first scene is drawn; `cargo xtask bench` reads this against navigation start.
   performance.mark('cart-pendulum:first-frame');
-  const exporter = initExport({ simulator: () => app.simulator, config: () => app.config });
+  const exporter = initExport({
+    simulator: () => app.simulator,
+    config: () => app.config,
+    simulatorB: () => compareLink?.simulator() ?? null,
+  });
   document.addEventListener('cartpendulum:run', () => {
     link.changed();
     exporter.refresh();

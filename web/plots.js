@@ -7,6 +7,10 @@ const SPECS = [
   { id: 'plot-f', label: 'Force f (N)', short: 'f (N)', stroke: '#2b8a3e' },
 ];
 
+// Compare mode's run B: one colour and a dash on every plot, so solid = A, dashed = B.
+export const B_STROKE = '#9c36b5';
+export const B_DASH = [10, 6];
+
 const AXIS_FONT = '14px system-ui, sans-serif';
 const LABEL_FONT = 'bold 14px system-ui, sans-serif';
 
@@ -20,13 +24,52 @@ function options(spec, width, height) {
     scales: { x: { time: false } },
     series: [
       { label: 'Time t (s)' },
-      { label: spec.short, stroke: spec.stroke, width: 2, points: { show: false } },
+      { label: `${spec.short} A`, stroke: spec.stroke, width: 2, points: { show: false }, spanGaps: true },
+      // Run B (compare mode): hidden, and left out of the autoscale, until there is one.
+      { label: `${spec.short} B`, stroke: B_STROKE, dash: B_DASH, width: 2, points: { show: false }, spanGaps: true, show: false },
     ],
+    hooks: { draw: [drawMarkers] },
     axes: [
       { label: 'Time t (s)', font: AXIS_FONT, labelFont: LABEL_FONT, labelSize: 26, size: 44 },
       { label: spec.label, font: AXIS_FONT, labelFont: LABEL_FONT, labelSize: 26, size: 64 },
     ],
   };
+}
+
+// Direction-reversal markers (x plot only): filled discs for A, rings for B.
+const markers = new WeakMap();
+
+function drawMarkers(u) {
+  const m = markers.get(u);
+  if (!m) return;
+  const ctx = u.ctx;
+  const r = 6 * uPlot.pxRatio;
+  ctx.save();
+  ctx.lineWidth = 2 * uPlot.pxRatio;
+  for (const [points, filled, colour] of [
+    [m.a, true, '#1864ab'],
+    [m.b, false, B_STROKE],
+  ]) {
+    ctx.fillStyle = colour;
+    ctx.strokeStyle = colour;
+    for (let i = 0; i + 1 < points.length; i += 2) {
+      const px = u.valToPos(points[i], 'x', true);
+      const py = u.valToPos(points[i + 1], 'y', true);
+      if (!Number.isFinite(px) || !Number.isFinite(py)) continue;
+      ctx.beginPath();
+      ctx.arc(px, py, r, 0, 2 * Math.PI);
+      if (filled) ctx.fill();
+      else ctx.stroke();
+    }
+  }
+  ctx.restore();
+}
+
+/** Both runs on one time axis: shared when the grids match, else uPlot.join (gaps spanned). */
+function overlay(t, a, b) {
+  if (!b) return [t, a, a];
+  const sameGrid = b.t.length === t.length && b.t[b.t.length - 1] === t[t.length - 1];
+  return sameGrid ? [t, a, b.y] : uPlot.join([[t, a], [b.t, b.y]]);
 }
 
 function boxSize(box) {
@@ -59,6 +102,7 @@ export function createPlots(onSeek) {
 
   let time = 0;
   let data = { t: empty[0], x: empty[1], theta: empty[1], f: empty[1] };
+  let runB = null; // { t, x, theta, f } of compare mode's run B, or null
 
   function placeHeads() {
     for (const { plot, head } of plots) {
@@ -79,10 +123,31 @@ export function createPlots(onSeek) {
     /** Replaces every curve; arrays are plotted as given (the e2e tests read them back). */
     setData(t, x, thetaDeg, f) {
       data = { t, x, theta: thetaDeg, f };
-      plots[0].plot.setData([t, x]);
-      plots[1].plot.setData([t, thetaDeg]);
-      plots[2].plot.setData([t, f]);
+      const ys = [x, thetaDeg, f];
+      const keys = ['x', 'theta', 'f'];
+      plots.forEach(({ plot }, i) => {
+        const b = runB && { t: runB.t, y: runB[keys[i]] };
+        if (plot.series[2].show !== Boolean(b)) plot.setSeries(2, { show: Boolean(b) });
+        plot.setData(overlay(t, ys[i], b));
+      });
       placeHeads();
+    },
+    /** Sets (or clears, with null) compare mode's run B `{ t, x, theta (°), f }`; call setData after. */
+    setRunB(b) {
+      runB = b;
+    },
+    /** Marks direction reversals on the x plot: flat `[t, x, t, x, …]` for A and for B. */
+    setMarkers(a, b) {
+      markers.set(plots[0].plot, { a, b });
+      plots[0].plot.redraw(false, false);
+    },
+    /** The markers drawn on the x plot, `{ a, b }` as given to setMarkers. */
+    markers() {
+      return markers.get(plots[0].plot) ?? { a: [], b: [] };
+    },
+    /** The live uPlot instances, `[x, θ, f]`, for tests and export. */
+    instances() {
+      return plots.map(({ plot }) => plot);
     },
     /** Moves the playhead (vertical line) to time `t` (s). */
     setTime(t) {

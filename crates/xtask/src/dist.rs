@@ -14,7 +14,7 @@ use anyhow::{bail, Context, Result};
 use flate2::write::GzEncoder;
 use flate2::Compression;
 
-use crate::{cmd, tools, Repo};
+use crate::{cmd, single_file, tools, Repo};
 
 /// Budget for the gzipped wasm, what a visitor downloads.
 pub const WASM_GZIP_LIMIT: u64 = 48 * 1024;
@@ -36,10 +36,21 @@ type Step = (&'static str, fn(&Build) -> Result<()>);
 /// The build, in order; each later step may read what an earlier one wrote to `out`.
 const STEPS: &[Step] = &[
     ("build wasm package (wasm-pack)", build_wasm),
+    ("build GIF encoder package (wasm-pack)", build_gif_wasm),
     ("copy web/", copy_web),
     ("copy vendored uPlot", copy_vendor),
     ("check wasm size", check_wasm_size),
+    ("single file cart-pendulum.html", build_single_file),
 ];
+
+/// Budget for the gzipped GIF encoder, loaded only when the user exports a GIF.
+pub const GIF_WASM_GZIP_LIMIT: u64 = 64 * 1024;
+
+/// Path, inside the site, of the GIF encoder's optimised module.
+pub const GIF_WASM_FILE: &str = "pkg-gif/cart_pendulum_gif_bg.wasm";
+
+/// The one-file page, inside the site.
+pub const SINGLE_FILE: &str = "cart-pendulum.html";
 
 /// Builds the site from scratch and replaces dist/ with it; expects [`tools::ensure`] to have run.
 pub fn run(repo: &Repo) -> Result<()> {
@@ -84,18 +95,25 @@ fn publish(staging: &Path, dist: &Path, old: &Path) -> Result<()> {
 }
 
 fn build_wasm(b: &Build) -> Result<()> {
-    let repo = b.repo;
-    if !repo.has_wasm_crate() {
+    if !b.repo.has_wasm_crate() {
         println!("note: crates/cart-pendulum-wasm does not exist yet; skipping the wasm build");
         return Ok(());
     }
-    let out_dir = b.out.join("pkg");
+    wasm_pack(b.repo, &b.repo.wasm_crate(), "web", &b.out.join("pkg"))
+}
+
+fn build_gif_wasm(b: &Build) -> Result<()> {
+    wasm_pack(b.repo, &b.repo.gif_crate(), "web", &b.out.join("pkg-gif"))
+}
+
+/// `wasm-pack build` of `krate` for `target` (`web`, `no-modules`) into `out_dir`.
+fn wasm_pack(repo: &Repo, krate: &Path, target: &str, out_dir: &Path) -> Result<()> {
     cmd::run(
         Command::new("wasm-pack")
             .args(["build"])
-            .arg(repo.wasm_crate())
-            .args(["--target", "web", "--release", "--out-dir"])
-            .arg(&out_dir)
+            .arg(krate)
+            .args(["--target", target, "--release", "--out-dir"])
+            .arg(out_dir)
             .args(["--no-typescript", "--no-pack", "--no-gitignore"])
             // Debian's wasm-opt is too old for current rustc output, and without one
             // on PATH wasm-pack tries a download that this network refuses.
@@ -109,6 +127,36 @@ fn build_wasm(b: &Build) -> Result<()> {
             fs::remove_file(&path).with_context(|| format!("removing {}", path.display()))?;
         }
     }
+    Ok(())
+}
+
+/// dist/cart-pendulum.html: the page with its CSS, JS and wasm inlined, for file://.
+fn build_single_file(b: &Build) -> Result<()> {
+    if !b.repo.has_wasm_crate() {
+        println!("note: no wasm crate, so no single file");
+        return Ok(());
+    }
+    // The no-modules glue defines a global instead of being an ES module, so it can be
+    // inlined as a classic script; cargo reuses the release build of `build_wasm`.
+    let pkg = b.repo.root.join("target/single-file/pkg");
+    remove_dir(&pkg)?;
+    wasm_pack(b.repo, &b.repo.wasm_crate(), "no-modules", &pkg)?;
+    let html = single_file::build(&single_file::Inputs {
+        site: &b.out,
+        uplot_iife: &b
+            .repo
+            .root
+            .join("node_modules/uplot/dist/uPlot.iife.min.js"),
+        no_modules_glue: &pkg.join("cart_pendulum_wasm.js"),
+        no_modules_wasm: &pkg.join("cart_pendulum_wasm_bg.wasm"),
+    })?;
+    let path = b.out.join(SINGLE_FILE);
+    fs::write(&path, &html).with_context(|| format!("writing {}", path.display()))?;
+    println!(
+        "dist/{SINGLE_FILE}: {} bytes, {} bytes gzipped",
+        html.len(),
+        gzip_len(html.as_bytes())?
+    );
     Ok(())
 }
 
@@ -159,15 +207,21 @@ fn check_wasm_size(b: &Build) -> Result<()> {
         println!("note: no wasm crate, so no wasm size to check");
         return Ok(());
     }
-    let path = b.out.join(WASM_FILE);
+    check_size(&b.out, WASM_FILE, WASM_GZIP_LIMIT)?;
+    check_size(&b.out, GIF_WASM_FILE, GIF_WASM_GZIP_LIMIT)
+}
+
+fn check_size(site: &Path, file: &str, limit: u64) -> Result<()> {
+    let path = site.join(file);
     let bytes = fs::read(&path).with_context(|| format!("reading {}", path.display()))?;
     let gz = gzip_len(&bytes)?;
     println!(
-        "dist/{WASM_FILE}: {} bytes raw, {gz} bytes gzipped (limit {WASM_GZIP_LIMIT} bytes = 48 KiB)",
-        bytes.len()
+        "dist/{file}: {} bytes raw, {gz} bytes gzipped (limit {limit} bytes = {} KiB)",
+        bytes.len(),
+        limit / 1024
     );
-    if gz > WASM_GZIP_LIMIT {
-        bail!("dist/{WASM_FILE} is {gz} bytes gzipped, over the {WASM_GZIP_LIMIT}-byte budget");
+    if gz > limit {
+        bail!("dist/{file} is {gz} bytes gzipped, over the {limit}-byte budget");
     }
     Ok(())
 }

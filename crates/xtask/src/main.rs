@@ -1,9 +1,11 @@
 //! `cargo xtask …`: the project's one entry point for building the site,
 //! serving it, and running every test from a fresh machine.
 
+mod bench;
 mod cmd;
 mod dist;
 mod serve;
+mod single_file;
 mod test;
 mod tools;
 
@@ -39,7 +41,7 @@ enum Command {
     },
     /// Run every check and test: fmt, clippy, native, no_std, wasm, dist, e2e.
     Test,
-    /// Benchmarks (not implemented yet).
+    /// Native and in-browser performance figures against their budgets; writes bench/RESULTS.md.
     Bench,
 }
 
@@ -127,9 +129,6 @@ fn run(command: Command, repo: &Repo) -> Result<()> {
             Ok(())
         }
         Command::Test => test::run(repo),
-        Command::Bench => {
-            println!("not implemented yet");
-            Ok(())
-        }
+        Command::Bench => bench::run(repo),
     }
 }

@@ -50,6 +50,17 @@ impl Running {
 
 /// Binds `addr` and serves files under `root` on background threads.
 pub fn start(root: &Path, addr: SocketAddr, log: bool) -> Result<Running> {
+    start_with_headers(root, addr, log, &[])
+}
+
+/// [`start`], with `extra` headers on every response (the bench site's cross-origin
+/// isolation, which gives the page fine-grained timers).
+pub fn start_with_headers(
+    root: &Path,
+    addr: SocketAddr,
+    log: bool,
+    extra: &'static [(&'static str, &'static str)],
+) -> Result<Running> {
     let root = root
         .canonicalize()
         .with_context(|| format!("{} does not exist", root.display()))?;
@@ -66,7 +77,7 @@ pub fn start(root: &Path, addr: SocketAddr, log: bool) -> Result<Running> {
             let root = Arc::clone(&root);
             thread::spawn(move || {
                 while let Ok(request) = server.recv() {
-                    handle(&root, request, log);
+                    handle(&root, request, log, extra);
                 }
             })
         })
@@ -78,7 +89,7 @@ pub fn start(root: &Path, addr: SocketAddr, log: bool) -> Result<Running> {
     })
 }
 
-fn handle(root: &Path, request: Request, log: bool) {
+fn handle(root: &Path, request: Request, log: bool, extra: &[(&str, &str)]) {
     let (status, response) = match request.method() {
         Method::Get | Method::Head => respond(root, request.url()),
         _ => plain(405, "405 Method Not Allowed\n"),
@@ -86,11 +97,14 @@ fn handle(root: &Path, request: Request, log: bool) {
     if log {
         println!("{} {} -> {status}", request.method(), request.url());
     }
-    let response = response
+    let mut response = response
         .with_header(header("Content-Security-Policy", CSP))
         .with_header(header("X-Content-Type-Options", "nosniff"))
         // Always revalidate, so a rebuilt dist/ is what the next reload sees.
         .with_header(header("Cache-Control", "no-cache"));
+    for (name, value) in extra {
+        response.add_header(header(name, value));
+    }
     // A client that hung up is not our error.
     let _ = request.respond(response);
 }

@@ -108,7 +108,10 @@ fn clippy_wasm(repo: &Repo) -> Result<()> {
 fn test_native(repo: &Repo) -> Result<()> {
     // --show-output lets the fuzz run's "fuzz: N cases …" line reach the log; no other
     // passing test prints.
-    cmd::run(&mut cargo(repo, &["test", "--workspace", "--", "--show-output"]))
+    cmd::run(&mut cargo(
+        repo,
+        &["test", "--workspace", "--", "--show-output"],
+    ))
 }
 
 fn no_std(repo: &Repo) -> Result<()> {

@@ -1,0 +1,162 @@
+// Export: the CSV is exactly what Simulator.run returns, the GIF is the report's (a frame
+// every 0.1 s, 0.05 s each, looping), the plots come out as a PNG, and the page stays
+// responsive while the GIF encodes and can cancel it.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFile } from 'node:fs/promises';
+import { launch, openPage } from './support/browser.mjs';
+import { parseGif } from './support/gif.mjs';
+
+let browser;
+before(async () => {
+  browser = await launch();
+});
+after(async () => {
+  await browser?.close();
+});
+
+async function ready(page) {
+  await page.waitForFunction(() => window.cartPendulum?.ready === true);
+}
+
+async function downloadOf(page, selector, timeout = 120_000) {
+  const [download] = await Promise.all([page.waitForEvent('download', { timeout }), page.click(selector)]);
+  return { name: download.suggestedFilename(), bytes: await readFile(await download.path()) };
+}
+
+test("the CSV of experiment 2 under the report's Euler is Simulator.run's rows, f and E", async () => {
+  const page = await openPage(browser);
+  try {
+    await ready(page);
+    await page.selectOption('#preset', '2');
+    await page.selectOption('#integrator', 'seed-euler');
+    await page.waitForFunction(() => window.cartPendulum.config().integrator === 'seed-euler');
+    const { name, bytes } = await downloadOf(page, '#export-csv');
+    assert.equal(name, 'cart-pendulum.csv');
+    const lines = bytes.toString('utf8').trimEnd().split('\n');
+    assert.equal(lines[0], 't,x,theta,xdot,thetadot,f,E');
+    assert.equal(lines.length - 1, 20001, 'one row per Δt from t = 0 to 20 s');
+
+    // A fresh Simulator with the report's own config, not the page's copy.
+    const want = await page.evaluate(() => {
+      const Simulator = window.cartPendulum.simulator.constructor;
+      const config = window.cartPendulum.config();
+      const sim = new Simulator(config);
+      const rows = Array.from(sim.run());
+      const forces = Array.from(sim.forces());
+      const energies = typeof sim.energies === 'function' ? Array.from(sim.energies()) : null;
+      sim.free();
+      return { rows, forces, energies, config };
+    });
+    assert.equal(want.config.m2, 0.3);
+    assert.equal(want.config.waveform, 'sin');
+    const { m1, m2, l, g } = want.config;
+    const eWidth = want.energies ? want.energies.length / 20001 : 0;
+    for (let i = 0; i < 20001; i++) {
+      const cells = lines[i + 1].split(',').map(Number);
+      assert.equal(cells.length, 7, `row ${i}`);
+      for (let c = 0; c < 5; c++) {
+        if (cells[c] !== want.rows[i * 5 + c]) {
+          assert.fail(`row ${i} column ${c}: CSV ${cells[c]} vs run ${want.rows[i * 5 + c]}`);
+        }
+      }
+      if (cells[5] !== want.forces[i]) assert.fail(`row ${i}: f ${cells[5]} vs ${want.forces[i]}`);
+      const [, , theta, xdot, thetadot] = cells;
+      const k = 0.5 * ((m1 + m2) * xdot ** 2 + 2 * m2 * l * Math.cos(theta) * xdot * thetadot + m2 * l * l * thetadot ** 2);
+      const e = k + m2 * g * l * (1 - Math.cos(theta));
+      if (eWidth) {
+        if (cells[6] !== want.energies[i * eWidth + 2]) assert.fail(`row ${i}: E ${cells[6]} vs energies() ${want.energies[i * eWidth + 2]}`);
+      }
+      if (!(Math.abs(cells[6] - e) <= 1e-12 + 1e-9 * Math.abs(e))) assert.fail(`row ${i}: E ${cells[6]} vs K + U ${e}`);
+    }
+    assert.deepEqual(page.consoleErrors, []);
+  } finally {
+    await page.close();
+  }
+});
+
+test('the GIF decodes with a frame every 0.1 s of the run, delay 5 and an endless loop', async () => {
+  const page = await openPage(browser);
+  try {
+    await ready(page);
+    assert.equal(await page.locator('#export-gif').textContent(), 'Animation as GIF');
+    const downloading = page.waitForEvent('download', { timeout: 120_000 });
+    await page.click('#export-gif');
+    // While it encodes: the progress bar shows, the page answers, and the button waits.
+    await page.waitForFunction(() => document.getElementById('export-gif-progress').value > 0);
+    assert.equal(await page.locator('#export-gif-cancel').isVisible(), true);
+    assert.equal(await page.locator('#export-gif').isDisabled(), true);
+    const frameGap = await page.evaluate(
+      () => new Promise((resolve) => {
+        const t0 = performance.now();
+        requestAnimationFrame(() => requestAnimationFrame(() => resolve(performance.now() - t0)));
+      }),
+    );
+    assert.ok(frameGap < 500, `two animation frames took ${frameGap} ms while encoding`);
+    const download = await downloading;
+    assert.equal(download.suggestedFilename(), 'cart-pendulum.gif');
+    const gif = parseGif(await readFile(await download.path()));
+    assert.equal(gif.signature, 'GIF89a');
+    assert.deepEqual([gif.width, gif.height], [640, 360]);
+    assert.equal(gif.frames.length, 201, 't = 0, 0.1, …, 20 s');
+    assert.ok(gif.frames.every((f) => f.delay === 5), 'every frame shows for 0.05 s');
+    assert.ok(gif.frames.every((f) => f.width === 640 && f.height === 360));
+    assert.equal(gif.loopCount, 0, 'NETSCAPE2.0 loop count 0 = forever');
+    assert.equal(gif.trailingBytes, 0);
+    await page.waitForFunction(() => /Saved cart-pendulum\.gif \(201 frames/.test(document.getElementById('export-status').textContent));
+    assert.equal(await page.locator('#export-gif-progress').isHidden(), true);
+    // The encoder is a second module, loaded by the worker only now.
+    const paths = page.requestedUrls.map((u) => new URL(u).pathname);
+    assert.ok(paths.includes('/gif-worker.js'), paths.join(', '));
+    assert.ok(paths.includes('/pkg-gif/cart_pendulum_gif_bg.wasm'), paths.join(', '));
+    assert.deepEqual(page.consoleErrors, []);
+  } finally {
+    await page.close();
+  }
+});
+
+test('the GIF encoder is not loaded until asked for, and Cancel stops an export', async () => {
+  const page = await openPage(browser);
+  try {
+    await ready(page);
+    const before = page.requestedUrls.map((u) => new URL(u).pathname);
+    assert.ok(!before.some((p) => p.includes('gif')), before.join(', '));
+    let downloaded = false;
+    page.on('download', () => {
+      downloaded = true;
+    });
+    await page.click('#export-gif');
+    await page.waitForFunction(() => document.getElementById('export-gif-progress').value > 0);
+    await page.click('#export-gif-cancel');
+    await page.waitForFunction(() => document.getElementById('export-status').textContent === 'GIF export cancelled.');
+    assert.equal(await page.locator('#export-gif').isEnabled(), true);
+    assert.equal(await page.locator('#export-gif-cancel').isHidden(), true);
+    await page.waitForTimeout(300);
+    assert.equal(downloaded, false);
+    assert.deepEqual(page.consoleErrors, []);
+  } finally {
+    await page.close();
+  }
+});
+
+test('the plots export as one PNG with every plot and its caption', async () => {
+  const page = await openPage(browser);
+  try {
+    await ready(page);
+    const { name, bytes } = await downloadOf(page, '#export-png');
+    assert.equal(name, 'cart-pendulum-plots.png');
+    assert.deepEqual([...bytes.subarray(0, 8)], [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
+    assert.equal(bytes.toString('latin1', 12, 16), 'IHDR');
+    const width = bytes.readUInt32BE(16);
+    const height = bytes.readUInt32BE(20);
+    const sizes = await page.evaluate(() =>
+      [...document.querySelectorAll('figure.plot canvas')].map((c) => [c.width, c.height]),
+    );
+    assert.ok(sizes.length >= 3);
+    assert.ok(width >= Math.max(...sizes.map((s) => s[0])), `${width} px wide`);
+    assert.ok(height >= sizes.reduce((h, s) => h + s[1], 0), `${height} px high`);
+    assert.deepEqual(page.consoleErrors, []);
+  } finally {
+    await page.close();
+  }
+});

@@ -1,0 +1,276 @@
+// The Export group: CSV of the run (and of compare mode's run B), PNG of the plots, and the
+// report's looping GIF, encoded by a separate wasm module in a worker (gif-worker.js) that
+// is loaded only when the user asks for a GIF.
+import { Simulator } from './pkg/cart_pendulum_wasm.js';
+
+/** The CSV header: SI units, radians; f in N, E in J. */
+export const CSV_HEADER = 't,x,theta,xdot,thetadot,f,E';
+
+/** GIF frames are this size in pixels (CSS px at a pixel ratio of 1). */
+export const GIF_WIDTH = 640;
+export const GIF_HEIGHT = 360;
+/** The report's GIF: a frame every 0.1 s of simulated time (100 steps at Δt = 1 ms)… */
+export const GIF_FRAME_EVERY_S = 0.1;
+/** …each shown for 0.05 s (5 hundredths), looping forever. */
+export const GIF_DELAY_CS = 5;
+// Frames sent to the worker and not yet encoded; bounds memory (each is ~0.9 MB).
+const MAX_IN_FLIGHT = 4;
+
+const $ = (id) => document.getElementById(id);
+
+/** Total energy at each sample: K + U as the core defines them (SPEC), for a Simulator that
+ *  has no energies() of its own. */
+function energyFormula(config, rows, i) {
+  const { m1, m2, l, g } = config;
+  const theta = rows[i * 5 + 2];
+  const xdot = rows[i * 5 + 3];
+  const thetadot = rows[i * 5 + 4];
+  const k = 0.5 * ((m1 + m2) * xdot * xdot + 2 * m2 * l * Math.cos(theta) * xdot * thetadot + m2 * l * l * thetadot * thetadot);
+  const s = Math.sin(theta / 2);
+  return k + m2 * g * l * 2 * s * s;
+}
+
+/** The run's CSV: one line per sample, numbers as String(x) (shortest exact round trip). */
+export function csvText(sim) {
+  const rows = sim.rows();
+  const forces = sim.forces();
+  const n = sim.sampleCount();
+  const config = sim.config();
+  let energy = (i) => energyFormula(config, rows, i);
+  if (typeof sim.energies === 'function') {
+    // The binding's own K + U, computed the core's way: exact, not a JS re-derivation.
+    const e = sim.energies();
+    const width = n > 0 ? e.length / n : 0;
+    if (Number.isInteger(width) && width > 2) energy = (i) => e[i * width + 2];
+  }
+  const lines = new Array(n + 1);
+  lines[0] = CSV_HEADER;
+  for (let i = 0; i < n; i++) {
+    const b = i * 5;
+    lines[i + 1] = `${rows[b]},${rows[b + 1]},${rows[b + 2]},${rows[b + 3]},${rows[b + 4]},${forces[i]},${energy(i)}`;
+  }
+  return `${lines.join('\n')}\n`;
+}
+
+/** Saves `blob` as a download named `name` (a blob: URL, so no request leaves the page). */
+export function download(blob, name) {
+  const url = URL.createObjectURL(blob);
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = name;
+  a.hidden = true;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 60_000);
+}
+
+/** Sample indices of the GIF's frames: every round(0.1 s / Δt) samples from t = 0. */
+export function gifFrameIndices(sampleCount, dt) {
+  const every = Math.max(1, Math.round(GIF_FRAME_EVERY_S / dt));
+  const indices = [];
+  for (let i = 0; i < sampleCount; i += every) indices.push(i);
+  return indices;
+}
+
+// ---- plots as PNG -------------------------------------------------------------------
+
+/** Every plot on the page with a canvas (uPlot draws axes and labels on it) and a caption. */
+function plotFigures() {
+  return [...document.querySelectorAll('figure.plot')]
+    .map((figure) => ({
+      canvas: figure.querySelector('canvas'),
+      title: figure.querySelector('figcaption')?.textContent.trim() ?? '',
+    }))
+    .filter((p) => p.canvas && p.canvas.width > 0 && p.canvas.height > 0 && p.canvas.offsetParent !== null);
+}
+
+/** One PNG of all visible plots stacked, each under its caption, on white. */
+export function plotsCanvas() {
+  const figures = plotFigures();
+  const ratio = window.devicePixelRatio || 1;
+  const band = Math.round(30 * ratio);
+  const pad = Math.round(10 * ratio);
+  const width = Math.max(1, ...figures.map((f) => f.canvas.width)) + 2 * pad;
+  const height = figures.reduce((h, f) => h + band + f.canvas.height + pad, pad);
+  const out = document.createElement('canvas');
+  out.width = width;
+  out.height = height;
+  const ctx = out.getContext('2d');
+  ctx.fillStyle = '#ffffff';
+  ctx.fillRect(0, 0, width, height);
+  ctx.fillStyle = '#1f2d3d';
+  ctx.font = `bold ${Math.round(16 * ratio)}px system-ui, sans-serif`;
+  ctx.textBaseline = 'middle';
+  let y = pad;
+  for (const f of figures) {
+    ctx.fillText(f.title, pad, y + band / 2);
+    y += band;
+    ctx.drawImage(f.canvas, pad, y);
+    y += f.canvas.height + pad;
+  }
+  return out;
+}
+
+function exportPng(status) {
+  const canvas = plotsCanvas();
+  canvas.toBlob((blob) => {
+    if (!blob) {
+      status.textContent = 'The plots could not be drawn as PNG.';
+      return;
+    }
+    download(blob, 'cart-pendulum-plots.png');
+    status.textContent = `Saved cart-pendulum-plots.png (${canvas.width} × ${canvas.height} px).`;
+  }, 'image/png');
+}
+
+// ---- GIF ------------------------------------------------------------------------------
+
+function gifWorker() {
+  // The single file defines a main-thread stand-in: workers cannot load from file://.
+  if (typeof globalThis.cartPendulumGifWorker === 'function') return globalThis.cartPendulumGifWorker();
+  return new Worker('gif-worker.js', { type: 'module' });
+}
+
+/**
+ * Encodes the animation of `config` (re-run here, so later edits cannot change it midway) as
+ * the report's GIF. `onProgress(done, total)`; `signal` (an AbortSignal) cancels.
+ * Resolves with the GIF's bytes.
+ */
+export async function encodeGif(config, { onProgress = () => {}, signal } = {}) {
+  const sim = new Simulator(config);
+  const worker = gifWorker();
+  try {
+    sim.run();
+    const indices = gifFrameIndices(sim.sampleCount(), sim.config().dt);
+    const canvas = document.createElement('canvas');
+    canvas.width = GIF_WIDTH;
+    canvas.height = GIF_HEIGHT;
+    const ctx = canvas.getContext('2d', { willReadFrequently: true });
+
+    let encoded = 0;
+    let stopped = false;
+    let wake = () => {};
+    let finished = null;
+    let rejected = null;
+    const done = new Promise((resolve, reject) => {
+      finished = resolve;
+      rejected = reject;
+    });
+    // Any failure or a cancel stops the frame loop too.
+    const fail = (error) => {
+      stopped = true;
+      rejected(error);
+      wake();
+    };
+    done.catch(() => {});
+    const abort = () => fail(new DOMException('GIF export cancelled', 'AbortError'));
+    signal?.addEventListener('abort', abort, { once: true });
+    worker.onmessage = ({ data }) => {
+      if (data.type === 'progress') {
+        encoded = data.frames;
+        onProgress(encoded, indices.length);
+        wake();
+      } else if (data.type === 'done') {
+        finished(data.bytes);
+      } else if (data.type === 'error') {
+        fail(new Error(data.message));
+      }
+    };
+    worker.onerror = (event) => {
+      event.preventDefault?.();
+      fail(new Error(event.message || 'the GIF encoder could not be loaded'));
+    };
+
+    onProgress(0, indices.length);
+    worker.postMessage({ type: 'start', width: GIF_WIDTH, height: GIF_HEIGHT });
+    for (let k = 0; k < indices.length && !stopped; k++) {
+      while (k - encoded >= MAX_IN_FLIGHT && !stopped) {
+        await new Promise((resolve) => {
+          wake = resolve;
+        });
+      }
+      if (stopped) break;
+      sim.drawFrame(ctx, indices[k], GIF_WIDTH, GIF_HEIGHT, 1);
+      const rgba = ctx.getImageData(0, 0, GIF_WIDTH, GIF_HEIGHT).data;
+      worker.postMessage({ type: 'frame', rgba: rgba.buffer, delay: GIF_DELAY_CS }, [rgba.buffer]);
+    }
+    if (!stopped) worker.postMessage({ type: 'finish' });
+    const bytes = await done;
+    signal?.removeEventListener('abort', abort);
+    return bytes;
+  } finally {
+    worker.terminate();
+    sim.free();
+  }
+}
+
+function wireGif(hooks, status) {
+  const start = $('export-gif');
+  const cancel = $('export-gif-cancel');
+  const progress = $('export-gif-progress');
+  let controller = null;
+  start.addEventListener('click', async () => {
+    if (controller) return;
+    const config = hooks.config();
+    if (!config) return;
+    controller = new AbortController();
+    start.disabled = true;
+    cancel.hidden = false;
+    cancel.disabled = false;
+    progress.hidden = false;
+    progress.value = 0;
+    status.textContent = 'Encoding the GIF…';
+    try {
+      const bytes = await encodeGif(config, {
+        signal: controller.signal,
+        onProgress(done, total) {
+          progress.max = total;
+          progress.value = done;
+          status.textContent = `Encoding the GIF: frame ${done} of ${total}`;
+        },
+      });
+      download(new Blob([bytes], { type: 'image/gif' }), 'cart-pendulum.gif');
+      status.textContent = `Saved cart-pendulum.gif (${progress.max} frames, ${(bytes.length / 1e6).toFixed(1)} MB).`;
+    } catch (error) {
+      status.textContent =
+        error?.name === 'AbortError' ? 'GIF export cancelled.' : `The GIF could not be made: ${error?.message ?? error}`;
+    } finally {
+      controller = null;
+      start.disabled = false;
+      cancel.hidden = true;
+      progress.hidden = true;
+    }
+  });
+  cancel.addEventListener('click', () => controller?.abort());
+}
+
+/**
+ * Wires the Export group. `hooks.simulator()` is the running Simulator (run A),
+ * `hooks.config()` its config, `hooks.simulatorB?.()` compare mode's run B or null.
+ * Call `hooks`' owner's `refresh()` (returned) after every run so "CSV of run B" shows
+ * only when there is a run B.
+ */
+export function initExport(hooks) {
+  const status = $('export-status');
+  $('export-csv').addEventListener('click', () => {
+    const sim = hooks.simulator();
+    if (!sim) return;
+    download(new Blob([csvText(sim)], { type: 'text/csv' }), 'cart-pendulum.csv');
+    status.textContent = `Saved cart-pendulum.csv (${sim.sampleCount()} rows).`;
+  });
+  const csvB = $('export-csv-b');
+  csvB.addEventListener('click', () => {
+    const sim = hooks.simulatorB?.();
+    if (!sim) return;
+    download(new Blob([csvText(sim)], { type: 'text/csv' }), 'cart-pendulum-B.csv');
+    status.textContent = `Saved cart-pendulum-B.csv (${sim.sampleCount()} rows).`;
+  });
+  $('export-png').addEventListener('click', () => exportPng(status));
+  wireGif(hooks, status);
+  const refresh = () => {
+    csvB.hidden = !hooks.simulatorB?.();
+  };
+  refresh();
+  return { refresh };
+}

@@ -1,0 +1,274 @@
+// Permalinks: the whole state in the page's URL query, kept up to date as the user changes
+// it, restored when a link is opened. Field names are the config's (m1, m2, …, integrator),
+// numbers in SI units and radians at full precision (String(x) round-trips every double).
+// A bad field in a link falls back to its default with a visible note naming it and why;
+// URL text only ever reaches the page as textContent.
+
+/** The config fields a link carries, in the order the URL lists them. */
+export const LINK_FIELDS = [
+  'm1', 'm2', 'l', 'g', 'b_cart', 'b_pivot',
+  'amplitude', 'frequency', 'phase', 'waveform',
+  'x0', 'theta0', 'xdot0', 'thetadot0',
+  'dt', 'duration', 'integrator',
+];
+
+const NAMED_FIELDS = new Set(['waveform', 'integrator']);
+
+// Other modules' state (compare mode's run B, …) joins the link through these parts:
+// { owns(key): bool, write(): { key: string }, read(values: { key: string }, note(text)) }.
+// read() gets every key of the link that owns() claims, after run A has been restored.
+const parts = [];
+
+/** Adds another module's state to the link (see `parts` above). */
+export function registerPermalinkPart(part) {
+  parts.push(part);
+}
+
+const $ = (id) => document.getElementById(id);
+
+/** A URL value shown in a note: quoted and cut short, never as HTML. */
+function shown(value) {
+  const text = value.length > 40 ? `${value.slice(0, 40)}…` : value;
+  return `“${text}”`;
+}
+
+function messageOf(error) {
+  return error instanceof Error ? error.message : String(error);
+}
+
+/** The query string for `config` plus every registered part, fields in LINK_FIELDS order. */
+export function encodeState(config) {
+  const params = new URLSearchParams();
+  for (const field of LINK_FIELDS) {
+    if (config[field] !== undefined && config[field] !== null) params.set(field, String(config[field]));
+  }
+  for (const part of parts) {
+    for (const [key, value] of Object.entries(part.write() ?? {})) params.set(key, String(value));
+  }
+  return params.toString();
+}
+
+/**
+ * Reads a query string. Returns `{ config, notes, present, partValues }`: `config` holds only
+ * the fields that passed (the Simulator's own checks, so the core's messages), `notes` one
+ * line per ignored field, `present` whether the link carried any state at all.
+ */
+export function decodeState(search, Simulator) {
+  const params = new URLSearchParams(search);
+  const config = {};
+  const notes = [];
+  const partValues = parts.map(() => ({}));
+  let present = false;
+
+  const check = (candidate) => {
+    const sim = new Simulator(candidate);
+    sim.free();
+  };
+
+  for (const key of new Set(params.keys())) {
+    const values = params.getAll(key);
+    const raw = values[values.length - 1];
+    present = true;
+    const owner = parts.findIndex((p) => p.owns(key));
+    if (LINK_FIELDS.includes(key)) {
+      const field = parseField(key, key, raw, Simulator);
+      if ('note' in field) notes.push(field.note);
+      else config[key] = field.value;
+    } else if (owner >= 0) {
+      partValues[owner][key] = raw;
+    } else {
+      notes.push(`unknown field ${shown(key)} ignored.`);
+    }
+  }
+
+  // Fields fine alone can still clash (duration / dt asks for too many samples): drop the
+  // field the core names, one at a time, until the whole config passes.
+  for (let tries = 0; tries < LINK_FIELDS.length; tries++) {
+    try {
+      check(config);
+      break;
+    } catch (error) {
+      const field = error?.field;
+      if (!(field in config)) {
+        notes.push(`this link's settings were ignored: ${messageOf(error)}.`);
+        for (const k of Object.keys(config)) delete config[k];
+        break;
+      }
+      notes.push(`${field}: ${shown(String(config[field]))} was ignored: ${messageOf(error)}. The default is used.`);
+      delete config[field];
+    }
+  }
+  return { config, notes, present, partValues };
+}
+
+/**
+ * One config field's link text: `{ value }` if the Simulator takes it, else `{ note }` saying
+ * why not (the core's message). `label` is how the note names it (`m2`, `B.m2`).
+ */
+function parseField(label, field, raw, Simulator) {
+  let value = raw;
+  if (!NAMED_FIELDS.has(field)) {
+    value = Number(raw);
+    if (raw.trim() === '' || raw.trim() !== raw || !Number.isFinite(value)) {
+      return { note: `${label}: ${shown(raw)} is not a number, so the default is used.` };
+    }
+  }
+  try {
+    new Simulator({ [field]: value }).free();
+    return { value };
+  } catch (error) {
+    return { note: `${label}: ${shown(raw)} was ignored: ${messageOf(error)}. The default is used.` };
+  }
+}
+
+/**
+ * Compare mode in the link: `compare=1` and run B's differences from A as `B.<field>`.
+ * `link` is compare.js's `{ read(), restore(overrides) }`.
+ */
+export function registerComparePart(link, Simulator) {
+  const PREFIX = 'B.';
+  registerPermalinkPart({
+    owns: (key) => key === 'compare' || key.startsWith(PREFIX),
+    write() {
+      const { on, overrides } = link.read();
+      if (!on) return {};
+      const out = { compare: '1' };
+      for (const field of LINK_FIELDS) {
+        if (field in overrides) out[PREFIX + field] = String(overrides[field]);
+      }
+      return out;
+    },
+    read(values, note) {
+      const overrides = {};
+      for (const [key, raw] of Object.entries(values)) {
+        if (key === 'compare') continue;
+        const field = key.slice(PREFIX.length);
+        if (!LINK_FIELDS.includes(field)) {
+          note(`unknown field ${shown(key)} ignored.`);
+          continue;
+        }
+        const parsed = parseField(key, field, raw, Simulator);
+        if ('note' in parsed) note(parsed.note.replace('the default is used', 'run B keeps A’s value').replace('The default is used', 'Run B keeps A’s value'));
+        else overrides[field] = parsed.value;
+      }
+      if (values.compare === undefined) {
+        if (Object.keys(overrides).length > 0) note('B.… fields without compare=1 ignored.');
+        return;
+      }
+      if (values.compare !== '1') {
+        note(`compare: ${shown(values.compare)} is not 1, so there is no run B.`);
+        return;
+      }
+      for (let tries = 0; tries <= LINK_FIELDS.length; tries++) {
+        try {
+          link.restore(overrides);
+          return;
+        } catch (error) {
+          const field = error?.field;
+          if (!(field in overrides)) {
+            note(`run B could not be made: ${messageOf(error)}.`);
+            return;
+          }
+          note(`B.${field}: ${shown(String(overrides[field]))} was ignored: ${messageOf(error)}. Run B keeps A’s value.`);
+          delete overrides[field];
+        }
+      }
+    },
+  });
+}
+
+function showNotes(notes) {
+  const box = $('permalink-note');
+  const list = $('permalink-note-list');
+  if (!box || !list) return;
+  list.replaceChildren(
+    ...notes.map((note) => {
+      const li = document.createElement('li');
+      li.textContent = note;
+      return li;
+    }),
+  );
+  box.hidden = notes.length === 0;
+}
+
+let writeTimer = 0;
+
+/** The link that opens the current state. */
+export function currentLink(config) {
+  const url = new URL(location.href);
+  url.search = encodeState(config);
+  return url.href;
+}
+
+function writeUrl(config) {
+  if (!config) return;
+  const url = currentLink(config);
+  if (url === location.href) return;
+  try {
+    history.replaceState(history.state, '', url);
+  } catch {
+    // A browser that refuses (some file:// setups) still has "Copy link".
+  }
+}
+
+async function copyLink(getConfig) {
+  const status = $('copy-link-status');
+  const box = $('permalink-url');
+  const link = currentLink(getConfig());
+  try {
+    if (!navigator.clipboard?.writeText) throw new Error('no clipboard');
+    await navigator.clipboard.writeText(link);
+    box.hidden = true;
+    status.textContent = 'Link copied';
+  } catch {
+    // No clipboard (file://, an old browser, a refused permission): select the link instead.
+    box.value = link;
+    box.hidden = false;
+    box.focus();
+    box.select();
+    let copied = false;
+    try {
+      copied = document.execCommand('copy');
+    } catch {
+      copied = false;
+    }
+    status.textContent = copied ? 'Link copied' : 'Press Ctrl+C (⌘C) to copy the selected link';
+  }
+}
+
+/**
+ * Wires permalinks into the page. `Simulator` checks a link's fields; `apply(config)` makes a
+ * (partial, already checked) config the running one; `current()` returns the running config.
+ * Call after the page can run; returns true when the page's state came from the link, false
+ * when there was none (the caller then shows its usual start). Call `changed()` whenever the
+ * state changes; the URL follows shortly after.
+ */
+export function initPermalink({ Simulator, apply, current }) {
+  const { config, notes, present, partValues } = decodeState(location.search, Simulator);
+  let restored = false;
+  if (present) {
+    try {
+      apply(config);
+      restored = true;
+    } catch (error) {
+      notes.push(`this link could not be opened: ${messageOf(error)}.`);
+    }
+    parts.forEach((part, i) => {
+      try {
+        part.read(partValues[i], (text) => notes.push(text));
+      } catch (error) {
+        notes.push(`part of this link could not be restored: ${messageOf(error)}`);
+      }
+    });
+  }
+  showNotes(notes);
+  $('permalink-note-dismiss')?.addEventListener('click', () => showNotes([]));
+  $('copy-link')?.addEventListener('click', () => copyLink(current));
+
+  const changed = () => {
+    clearTimeout(writeTimer);
+    writeTimer = setTimeout(() => writeUrl(current()), 100);
+  };
+  changed();
+  return { restored, changed, notes };
+}

@@ -1,0 +1,253 @@
+// The teaching instruments wired into the page: compare mode's run B (plots, ghost in the
+// scene, readouts), reversal markers, the energy/error/phase/equation-(25) instruments and
+// drag-to-set. app.js calls `afterRun()` after each run of A, `render(index)` after each
+// frame, and `drawScene(...)` to paint the canvas.
+import { Scene } from './pkg/cart_pendulum_wasm.js';
+import { createInstruments, analyse } from './instruments.js';
+import { createCompare } from './compare.js';
+import { wireDrag } from './drag.js';
+import { B_STROKE } from './plots.js';
+
+const DEG = 180 / Math.PI;
+const $ = (id) => document.getElementById(id);
+
+/** Flat `[t, x, t, x, …]` at each reversal time of `run`, for the x plot's markers. */
+function markerPoints(run) {
+  const out = [];
+  const dt = run.config.dt;
+  for (const t of run.reversals) {
+    const i = Math.min(run.samples - 1, Math.round(t / dt));
+    out.push(t, run.rows[i * 5 + 1]);
+  }
+  return out;
+}
+
+function rowAt(run, i) {
+  const b = i * 5;
+  return { t: run.rows[b], x: run.rows[b + 1], theta: run.rows[b + 2], xdot: run.rows[b + 3], thetadot: run.rows[b + 4], f: run.forces[i] };
+}
+
+function indexAt(run, t) {
+  return Math.min(run.samples - 1, Math.max(0, Math.round(t / run.config.dt)));
+}
+
+/** The range of cart positions a run needs framed, widened so a longer rod of B fits too. */
+function xRange(run, lFrame) {
+  let lo = Infinity;
+  let hi = -Infinity;
+  for (let i = 0; i < run.samples; i++) {
+    const x = run.rows[i * 5 + 1];
+    if (x < lo) lo = x;
+    if (x > hi) hi = x;
+  }
+  const extra = Math.max(0, run.config.l - lFrame);
+  return [lo - extra, hi + extra];
+}
+
+function maxForce(run) {
+  let m = 0;
+  for (let i = 0; i < run.samples; i++) m = Math.max(m, Math.abs(run.forces[i]));
+  return m;
+}
+
+/**
+ * `ctx`: the page's `app`, and its `loadConfig(candidate)`, `showConfig(config)`,
+ * `set(field, value)` (commit one field of the edited run and show it), `seek(t)`,
+ * `pause()` and `render()`.
+ */
+export function createTeaching(ctx) {
+  const { app } = ctx;
+  const instruments = createInstruments((t) => ctx.seek(t));
+  let runA = null;
+  let scene = null; // what the canvas is drawn with: framed to A and B
+  let frozen = null; // the framing kept while dragging, so the figure follows the pointer
+
+  function runB() {
+    return compare.state.run;
+  }
+
+  /** Rebuilds B's plots, markers, instruments and the scene framing from the current runs. */
+  function refresh() {
+    if (!runA) return;
+    const b = runB();
+    if (b && !b.energies) analyse(b);
+    app.plots.setRunB(
+      b && {
+        t: b.t,
+        x: b.t.map((_, i) => b.rows[i * 5 + 1]),
+        theta: b.t.map((_, i) => b.rows[i * 5 + 2] * DEG),
+        f: b.forces.slice(0, b.samples),
+      },
+    );
+    app.plots.setMarkers(markerPoints(runA), b ? markerPoints(b) : []);
+    $('reversals-a').textContent = String(runA.reversals.length);
+    $('reversals-b').textContent = b ? String(b.reversals.length) : '0';
+    $('reversals-b-box').hidden = !b;
+    $('compare-legend').hidden = !b;
+    $('readouts-b').hidden = !b;
+    instruments.setRuns(runA, b);
+    // One framing for both runs, on A's rod length.
+    const l = runA.config.l;
+    let [lo, hi] = xRange(runA, l);
+    let f = maxForce(runA);
+    if (b) {
+      const [bl, bh] = xRange(b, l);
+      lo = Math.min(lo, bl);
+      hi = Math.max(hi, bh);
+      f = Math.max(f, maxForce(b));
+    }
+    if (scene && scene !== frozen) scene.free();
+    scene = new Scene(l, lo, hi, f);
+  }
+
+  const compare = createCompare({
+    app,
+    loadConfig: (c) => ctx.loadConfig(c),
+    showConfig: (c) => ctx.showConfig(c),
+    changed: () => {
+      refresh();
+      // Re-plot A with (or without) B beside it.
+      const d = app.plotData;
+      if (d) app.plots.setData(d.t, d.x, d.theta, d.f);
+      ctx.render();
+      // Run B changed: the permalink and "CSV of run B" follow (app.js listens).
+      document.dispatchEvent(new CustomEvent('cartpendulum:run'));
+    },
+  });
+
+  /** The run the controls edit, at the time on screen: what drag-to-set moves. */
+  function figure() {
+    const run = compare.editingB() ? runB() : runA;
+    if (!run) return null;
+    const r = rowAt(run, indexAt(run, app.time));
+    return { x: r.x, theta: r.theta, l: run.config.l, x0: run.config.x0, theta0: run.config.theta0 };
+  }
+
+  wireDrag({
+    canvas: $('scene'),
+    figure,
+    scene: () => frozen ?? scene,
+    begin() {
+      ctx.pause();
+      ctx.seek(0);
+      frozen = scene;
+    },
+    end() {
+      if (frozen !== scene) frozen?.free();
+      frozen = null;
+      ctx.render();
+    },
+    set: (field, value) => ctx.set(field, value),
+  });
+
+  function drawGhost(ctx2d, view, w, h, r) {
+    const { l } = r;
+    const s = view.pixelsPerMetre(w, h);
+    const d = l / 8;
+    const H = l / 4;
+    const W = (2.5 * l) / 4;
+    const pivotY = d + H / 2;
+    const p = (wx, wy) => view.toPixel(w, h, wx, wy);
+    ctx2d.save();
+    ctx2d.strokeStyle = B_STROKE;
+    ctx2d.fillStyle = B_STROKE;
+    ctx2d.lineWidth = 3;
+    ctx2d.setLineDash([8, 6]);
+    ctx2d.globalAlpha = 0.85;
+    const tl = p(r.x - W / 2, d + H);
+    ctx2d.strokeRect(tl[0], tl[1], W * s, H * s);
+    const pivot = p(r.x, pivotY);
+    const bob = p(r.x + l * Math.sin(r.theta), pivotY - l * Math.cos(r.theta));
+    ctx2d.beginPath();
+    ctx2d.moveTo(pivot[0], pivot[1]);
+    ctx2d.lineTo(bob[0], bob[1]);
+    ctx2d.stroke();
+    ctx2d.setLineDash([]);
+    ctx2d.beginPath();
+    ctx2d.arc(bob[0], bob[1], Math.max(5, 0.15 * (l / 4) * s), 0, 2 * Math.PI);
+    ctx2d.lineWidth = 3;
+    ctx2d.stroke();
+    ctx2d.globalAlpha = 1;
+    ctx2d.font = 'bold 16px system-ui, sans-serif';
+    ctx2d.fillText('B', tl[0] + W * s + 4, tl[1] - 2);
+    ctx2d.restore();
+  }
+
+  return {
+    /** After each run of A: analyse it, re-run B (it follows A), rebuild everything. */
+    afterRun() {
+      runA = analyse({ sim: app.simulator, config: app.config, rows: app.rows, forces: app.forces, samples: app.samples });
+      compare.rerun();
+      refresh();
+    },
+
+    /** Paints A at sample `i`, and B's ghost at the same time, framed to both. */
+    drawScene(ctx2d, i, w, h, ratio) {
+      const view = frozen ?? scene;
+      if (!runA || !view) return;
+      const a = rowAt(runA, i);
+      view.draw(ctx2d, w, h, ratio, a.x, a.theta, a.f);
+      const b = runB();
+      if (b) drawGhost(ctx2d, view, w, h, { ...rowAt(b, indexAt(b, a.t)), l: b.config.l });
+    },
+
+    /** After each frame: B's readouts and every instrument's playback marker. */
+    render(i) {
+      const b = runB();
+      const t = runA ? runA.rows[i * 5] : 0;
+      let ib = 0;
+      if (b) {
+        ib = indexAt(b, t);
+        const r = rowAt(b, ib);
+        $('readout-b-t').textContent = r.t.toFixed(3);
+        $('readout-b-x').textContent = r.x.toFixed(3);
+        $('readout-b-theta').textContent = (r.theta * DEG).toFixed(1);
+        $('readout-b-xdot').textContent = r.xdot.toFixed(3);
+        $('readout-b-thetadot').textContent = (r.thetadot * DEG).toFixed(1);
+        $('readout-b-f').textContent = r.f.toFixed(3);
+      }
+      if (runA) instruments.render(t, i, ib);
+    },
+
+    editingB: () => compare.editingB(),
+    configB: () => compare.configB(),
+    setB: (candidate) => compare.setB(candidate),
+    /** Compare mode's state for permalinks: `{ read(), restore(overrides) }`. */
+    compareLink: compare.link,
+
+    /** Read-only view for the e2e tests. */
+    testHook: Object.freeze({
+      compare: () => ({
+        on: compare.state.on,
+        editing: compare.state.editing,
+        overrides: { ...compare.state.overrides },
+        config: compare.state.run ? { ...compare.state.run.config } : null,
+      }),
+      get simulatorB() {
+        return runB()?.sim ?? null;
+      },
+      rowsB: () => runB()?.rows.slice() ?? null,
+      reversals: () => ({ a: Array.from(runA?.reversals ?? []), b: runB() ? Array.from(runB().reversals) : null }),
+      markers: () => app.plots.markers(),
+      plotSeries: () =>
+        app.plots.instances().map((u) => ({
+          shown: u.series.map((s) => s.show),
+          lengths: u.data.map((d) => d.length),
+          b: Array.from(u.data[2] ?? []),
+          a: Array.from(u.data[1] ?? []),
+        })),
+      instrumentPlots: () => instruments.plots(),
+      /** CSS pixels of run A's bob and hinge as drawn now: `{ bob: [px, py], pivot: [px, py] }`. */
+      figurePixels: () => {
+        const view = frozen ?? scene;
+        const c = $('scene');
+        const r = rowAt(runA, indexAt(runA, app.time));
+        const l = runA.config.l;
+        return {
+          bob: Array.from(view.bobPixel(c.clientWidth, c.clientHeight, r.x, r.theta)),
+          pivot: Array.from(view.toPixel(c.clientWidth, c.clientHeight, r.x, l / 4)),
+        };
+      },
+    }),
+  };
+}
