@@ -48,6 +48,21 @@ impl Parameters {
     }
 }
 
+/// `sin θ` and `cos θ`, computed once per evaluation: M, C, G and det M all need them, and
+/// each libm call costs about as much as the rest of a step.
+#[derive(Clone, Copy)]
+struct Angle {
+    sin: f64,
+    cos: f64,
+}
+
+impl Angle {
+    fn of(theta_rad: f64) -> Self {
+        let (sin, cos) = libm::sincos(theta_rad);
+        Angle { sin, cos }
+    }
+}
+
 /// A cart-pendulum with validated parameters; the only way to evaluate the dynamics.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CartPendulum {
@@ -73,8 +88,27 @@ impl CartPendulum {
 
     /// Mass matrix `M(q) = [[m1 + m2, m2 l cos θ], [m2 l cos θ, m2 l²]]`.
     pub fn mass_matrix(&self, theta_rad: f64) -> DMat2 {
+        self.mass_matrix_at(Angle::of(theta_rad))
+    }
+
+    /// Centrifugal matrix `C(q) = [[0, −m2 l sin θ], [0, 0]]`, acting on `q̇ ⊙ q̇`.
+    pub fn centrifugal_matrix(&self, theta_rad: f64) -> DMat2 {
+        self.centrifugal_matrix_at(Angle::of(theta_rad))
+    }
+
+    /// Gravity vector `G(q) = [0, m2 g l sin θ]`.
+    pub fn gravity_vector(&self, theta_rad: f64) -> DVec2 {
+        self.gravity_vector_at(Angle::of(theta_rad))
+    }
+
+    /// `det M = m2 l² (m1 + m2 sin² θ)`, positive for every valid model.
+    pub fn mass_matrix_determinant(&self, theta_rad: f64) -> f64 {
+        self.mass_matrix_determinant_at(Angle::of(theta_rad))
+    }
+
+    fn mass_matrix_at(&self, angle: Angle) -> DMat2 {
         let Parameters { m1, m2, l, .. } = self.params;
-        let coupling = m2 * l * libm::cos(theta_rad);
+        let coupling = m2 * l * angle.cos;
         // glam matrices are built from columns; M is symmetric so rows read the same.
         DMat2::from_cols(
             DVec2::new(m1 + m2, coupling),
@@ -82,23 +116,19 @@ impl CartPendulum {
         )
     }
 
-    /// Centrifugal matrix `C(q) = [[0, −m2 l sin θ], [0, 0]]`, acting on `q̇ ⊙ q̇`.
-    pub fn centrifugal_matrix(&self, theta_rad: f64) -> DMat2 {
+    fn centrifugal_matrix_at(&self, angle: Angle) -> DMat2 {
         let Parameters { m2, l, .. } = self.params;
-        DMat2::from_cols(DVec2::ZERO, DVec2::new(-m2 * l * libm::sin(theta_rad), 0.0))
+        DMat2::from_cols(DVec2::ZERO, DVec2::new(-m2 * l * angle.sin, 0.0))
     }
 
-    /// Gravity vector `G(q) = [0, m2 g l sin θ]`.
-    pub fn gravity_vector(&self, theta_rad: f64) -> DVec2 {
+    fn gravity_vector_at(&self, angle: Angle) -> DVec2 {
         let Parameters { m2, l, g, .. } = self.params;
-        DVec2::new(0.0, m2 * g * l * libm::sin(theta_rad))
+        DVec2::new(0.0, m2 * g * l * angle.sin)
     }
 
-    /// `det M = m2 l² (m1 + m2 sin² θ)`, positive for every valid model.
-    pub fn mass_matrix_determinant(&self, theta_rad: f64) -> f64 {
+    fn mass_matrix_determinant_at(&self, angle: Angle) -> f64 {
         let Parameters { m1, m2, l, .. } = self.params;
-        let s = libm::sin(theta_rad);
-        m2 * l * l * (m1 + m2 * s * s)
+        m2 * l * l * (m1 + m2 * angle.sin * angle.sin)
     }
 
     /// Generalised damping force `[−b_cart ẋ, −b_pivot θ̇]`.
@@ -109,12 +139,13 @@ impl CartPendulum {
     /// Forward dynamics (report eq. 27): `q̈ = M⁻¹ (τ − C (q̇ ⊙ q̇) − G)` for a total
     /// generalised force `tau` (damping included by the caller, if any).
     pub fn forward_dynamics(&self, q: DVec2, qdot: DVec2, tau: DVec2) -> DVec2 {
-        let theta = q.y;
-        let m = self.mass_matrix(theta);
-        let rhs = tau - self.centrifugal_matrix(theta) * (qdot * qdot) - self.gravity_vector(theta);
+        let angle = Angle::of(q.y);
+        let m = self.mass_matrix_at(angle);
+        let rhs =
+            tau - self.centrifugal_matrix_at(angle) * (qdot * qdot) - self.gravity_vector_at(angle);
         // Cramer's rule with the closed-form determinant: forming det from M's entries,
         // (m1 + m2) m2 l² − (m2 l cos θ)², loses digits to cancellation when m2 ≫ m1.
-        let det = self.mass_matrix_determinant(theta);
+        let det = self.mass_matrix_determinant_at(angle);
         let (m11, m21, m12, m22) = (m.x_axis.x, m.x_axis.y, m.y_axis.x, m.y_axis.y);
         DVec2::new(
             (m22 * rhs.x - m12 * rhs.y) / det,
@@ -125,10 +156,10 @@ impl CartPendulum {
     /// Inverse dynamics: the generalised force `τ = M q̈ + C (q̇ ⊙ q̇) + G` that produces
     /// `qddot` (damping not included).
     pub fn inverse_dynamics(&self, q: DVec2, qdot: DVec2, qddot: DVec2) -> DVec2 {
-        let theta = q.y;
-        self.mass_matrix(theta) * qddot
-            + self.centrifugal_matrix(theta) * (qdot * qdot)
-            + self.gravity_vector(theta)
+        let angle = Angle::of(q.y);
+        self.mass_matrix_at(angle) * qddot
+            + self.centrifugal_matrix_at(angle) * (qdot * qdot)
+            + self.gravity_vector_at(angle)
     }
 
     /// Accelerations `q̈` under cart force `force_n` (N), damping included.
