@@ -75,7 +75,7 @@
 //! the cart centre to a black bob of radius `r`, with `H = l/4`, `W = 2.5 l/4`,
 //! `r = 0.15 l/4`, `d = 0.5 l/4`; view `[min x − l − d, max x + l + d]` ×
 //! `[d + H/2 − l − d, d + H/2 + l + d]` at equal scales, centred in the canvas; plus an
-//! arrow from the cart centre, length ∝ f (0.9 l at the run's largest |f|). The caller sizes
+//! arrow from the cart centre, length ∝ f (0.9 l at |f| = A). The caller sizes
 //! the backing store as CSS size × devicePixelRatio and passes both, so lines stay crisp.
 #![warn(missing_docs)]
 

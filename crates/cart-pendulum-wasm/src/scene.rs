@@ -11,7 +11,7 @@ const WHEEL: &str = "#3a3a3a";
 const BOB: &str = "#000000";
 const ARROW: &str = "#d9480f";
 
-/// The arrow's length at the run's largest |f|, in rod lengths: long enough to read, short
+/// The arrow's length at the largest possible |f| (the amplitude A), in rod lengths: long enough to read, short
 /// enough to stay inside the view's `l + d` margin beside the cart.
 const ARROW_AT_MAX_FORCE: f64 = 0.9;
 

@@ -19,7 +19,9 @@ const ROW: usize = 5;
 pub struct Simulator {
     config: Config,
     rows: Vec<f64>,
-    forces: Vec<f64>,
+    /// f(t) at each sample, computed on first use: `run` stays pure stepping, and callers
+    /// that never ask (the benchmark, a CSV of rows only) never pay the 20 001 `sin` calls.
+    forces: core::cell::OnceCell<Vec<f64>>,
     diverged_at: Option<f64>,
     /// Framing of the last run, cached because every animation frame needs it.
     scene: Scene,
@@ -38,7 +40,7 @@ impl Simulator {
         Ok(Simulator {
             config,
             rows: Vec::new(),
-            forces: Vec::new(),
+            forces: core::cell::OnceCell::new(),
             diverged_at: None,
             scene: Scene::new(config.params.l, x0, x0, 0.0),
         })
@@ -76,11 +78,7 @@ impl Simulator {
             }
         };
         rows.truncate(count * ROW);
-        self.forces.clear();
-        self.forces.extend(
-            rows.chunks_exact(ROW)
-                .map(|row| config.forcing.force_n(row[0])),
-        );
+        self.forces = core::cell::OnceCell::new();
         self.rows = rows;
         self.diverged_at = trajectory.diverged_at();
         self.config = config;
@@ -95,7 +93,7 @@ impl Simulator {
 
     /// The force f(t) (N) at each sample of the last run.
     pub fn forces(&self) -> Float64Array {
-        Float64Array::from(&self.forces[..])
+        Float64Array::from(self.force_column())
     }
 
     /// Rows in the last run.
@@ -146,7 +144,7 @@ impl Simulator {
             .map_or((self.config.initial.q.x, self.config.initial.q.y), |r| {
                 (r[1], r[2])
             });
-        let force = self.forces.get(i).copied().unwrap_or(0.0);
+        let force = self.force_column().get(i).copied().unwrap_or(0.0);
         self.scene
             .draw(ctx, css_width, css_height, pixel_ratio, x, theta, force);
     }
@@ -154,6 +152,16 @@ impl Simulator {
 
 impl Simulator {
     /// The view that frames every cart position of the last run.
+    /// f(t) at each sample of the last run.
+    pub(crate) fn force_column(&self) -> &[f64] {
+        self.forces.get_or_init(|| {
+            self.rows
+                .chunks_exact(ROW)
+                .map(|row| self.config.forcing.force_n(row[0]))
+                .collect()
+        })
+    }
+
     fn frame_run(&self) -> Scene {
         let xs = self.rows.chunks_exact(ROW).map(|row| row[1]);
         let (lo, hi) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
@@ -164,7 +172,8 @@ impl Simulator {
         } else {
             (self.config.initial.q.x, self.config.initial.q.x)
         };
-        let force_max = self.forces.iter().fold(0.0_f64, |m, f| m.max(f.abs()));
+        // The arrow's scale: A bounds |f| and needs no pass over the run.
+        let force_max = self.config.forcing.amplitude;
         Scene::new(self.config.params.l, lo, hi, force_max)
     }
 }

@@ -26,9 +26,14 @@ impl Simulator {
         let Some(model) = self.model() else {
             return Vec::new();
         };
-        let mut out = Vec::with_capacity(self.forces.len() * ENERGY_ROW);
+        let mut out = Vec::with_capacity(self.force_column().len() * ENERGY_ROW);
         let (mut w_f, mut w_d, mut last) = (0.0, 0.0, (0.0, 0.0, 0.0));
-        for (i, (row, &f)) in self.rows.chunks_exact(ROW).zip(&self.forces).enumerate() {
+        for (i, (row, &f)) in self
+            .rows
+            .chunks_exact(ROW)
+            .zip(self.force_column())
+            .enumerate()
+        {
             let s = state(row);
             let (p_f, p_d) = (model.force_power(&s, f), model.damping_power(&s));
             if i > 0 {
@@ -65,7 +70,7 @@ impl Simulator {
             return Vec::new();
         };
         let s = state(row);
-        let f = self.forces.get(i).copied().unwrap_or(0.0);
+        let f = self.force_column().get(i).copied().unwrap_or(0.0);
         let qddot = model.acceleration(&s, f);
         let tau = DVec2::new(f, 0.0) + model.damping_force(s.qdot);
         let residual = tau - model.inverse_dynamics(s.q, s.qdot, qddot);
