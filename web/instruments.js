@@ -3,7 +3,7 @@
 // `reversals()`, `dynamicsAt(i)`); this module only aggregates, formats and plots.
 import uPlot from './vendor/uPlot.esm.js';
 import { Simulator } from './pkg/cart_pendulum_wasm.js';
-import { B_STROKE, B_DASH } from './plots.js';
+import { B_STROKE, B_DASH, thinForWidth, thinPath } from './plots.js';
 
 const DEG = 180 / Math.PI;
 /** Numbers per row of `sim.energies()`: K, U, E, p, W_f, W_d. */
@@ -475,13 +475,13 @@ export function createInstruments(onSeek) {
         balB: Boolean(b) && (forced(b) || damped(b)),
       };
       ENERGY_SERIES.forEach((s, i) => setShow(energy, i + 1, shows[s.key]));
-      energy.setData(joined(a, aCols, b, b ? bCols : [null, null]));
+      energy.setData(thinForWidth(joined(a, aCols, b, b ? bCols : [null, null]), energy.width));
       setShow(drift, 2, Boolean(b));
-      drift.setData(joined(a, [a.error], b, [b?.error]));
+      drift.setData(thinForWidth(joined(a, [a.error], b, [b?.error]), drift.width));
       for (const [k, p] of phases.entries()) {
-        const da = phaseData(a, k);
+        const da = thinPath(phaseData(a, k));
         setShow(p.plot, 2, Boolean(b));
-        p.plot.setData([null, da, b ? phaseData(b, k) : da]);
+        p.plot.setData([null, da, b ? thinPath(phaseData(b, k)) : da]);
       }
       // One bar scale for both runs and every quantity, so lengths compare.
       barScale = 0;

@@ -65,6 +65,61 @@ function drawMarkers(u) {
   ctx.restore();
 }
 
+/**
+ * What to plot of `[x, ...ys]` at `width` CSS px: in each of ~width buckets, the first, last,
+ * smallest and largest sample of every series (M4 downsampling), so the drawn pixels are
+ * the same as with every sample. Drawing all 20 001 points of each curve was most of the
+ * time a slider event took; this keeps a few thousand.
+ */
+export function thinForWidth(data, width) {
+  const n = data[0].length;
+  const buckets = Math.max(100, Math.round(width));
+  if (n <= 4 * buckets) return data;
+  const size = Math.ceil(n / buckets);
+  const ys = data.slice(1).filter((y) => y && y.length === n);
+  const keep = [];
+  const picks = [];
+  for (let start = 0; start < n; start += size) {
+    const end = Math.min(n, start + size);
+    picks.length = 0;
+    picks.push(start, end - 1);
+    for (const y of ys) {
+      let lo = -1;
+      let hi = -1;
+      for (let i = start; i < end; i++) {
+        const v = y[i];
+        if (v == null || Number.isNaN(v)) continue;
+        if (lo < 0 || v < y[lo]) lo = i;
+        if (hi < 0 || v > y[hi]) hi = i;
+      }
+      if (lo >= 0) picks.push(lo, hi);
+    }
+    picks.sort((a, b) => a - b);
+    for (const i of picks) if (keep[keep.length - 1] !== i) keep.push(i);
+  }
+  return data.map((col) => (col && col.length === n ? Float64Array.from(keep, (i) => col[i]) : col));
+}
+
+/** Every k-th point of an (x, y) path, and its last, so that at most `max` remain. */
+export function thinPath([xs, ys], max = 4000) {
+  const n = xs.length;
+  if (n <= max) return [xs, ys];
+  const k = Math.ceil(n / max);
+  const m = Math.ceil(n / k) + ((n - 1) % k === 0 ? 0 : 1);
+  const ox = new Float64Array(m);
+  const oy = new Float64Array(m);
+  let j = 0;
+  for (let i = 0; i < n; i += k, j++) {
+    ox[j] = xs[i];
+    oy[j] = ys[i];
+  }
+  if (j < m) {
+    ox[j] = xs[n - 1];
+    oy[j] = ys[n - 1];
+  }
+  return [ox, oy];
+}
+
 /** Both runs on one time axis: shared when the grids match, else uPlot.join (gaps spanned). */
 function overlay(t, a, b) {
   if (!b) return [t, a, a];
@@ -120,7 +175,7 @@ export function createPlots(onSeek) {
   for (const { box } of plots) resize.observe(box);
 
   return {
-    /** Replaces every curve; arrays are plotted as given (the e2e tests read them back). */
+    /** Replaces every curve (drawn thinned to the plot's width; `data()` keeps every sample). */
     setData(t, x, thetaDeg, f) {
       data = { t, x, theta: thetaDeg, f };
       const ys = [x, thetaDeg, f];
@@ -128,7 +183,7 @@ export function createPlots(onSeek) {
       plots.forEach(({ plot }, i) => {
         const b = runB && { t: runB.t, y: runB[keys[i]] };
         if (plot.series[2].show !== Boolean(b)) plot.setSeries(2, { show: Boolean(b) });
-        plot.setData(overlay(t, ys[i], b));
+        plot.setData(thinForWidth(overlay(t, ys[i], b), plot.width));
       });
       placeHeads();
     },

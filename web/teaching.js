@@ -233,6 +233,7 @@ export function createTeaching(ctx) {
         app.plots.instances().map((u) => ({
           shown: u.series.map((s) => s.show),
           lengths: u.data.map((d) => d.length),
+          t: Array.from(u.data[0] ?? []),
           b: Array.from(u.data[2] ?? []),
           a: Array.from(u.data[1] ?? []),
         })),

@@ -90,13 +90,32 @@ test('energy readouts, bars and plot show the API energies at the playback time,
       // The bar for E is as long, relative to its track, as E is relative to the run's largest energy.
       const width = await page.evaluate(() => parseFloat(document.getElementById('energy-e-a-bar').style.width));
       assert.ok(width > 0 && width <= 100, `E bar width ${width}%`);
-      // The energy plot holds E for every sample; W_f is shown exactly when the force is on.
+      // The energy plot draws the API's E: every plotted point is a sample's E, the run's
+      // first, last, smallest and largest E among them; W_f is shown exactly when the force is on.
       const plot = await page.evaluate(() => {
-        const u = window.cartPendulum.teaching.instrumentPlots().energy;
-        return { e: u.data[3][7250], len: u.data[0].length, shown: u.series.map((s) => s.show) };
+        const cp = window.cartPendulum;
+        const u = cp.teaching.instrumentPlots().energy;
+        const e = cp.simulator.energies();
+        const dt = cp.config().dt;
+        const api = (i) => e[i * 6 + 2];
+        let mismatches = 0;
+        for (let j = 0; j < u.data[0].length; j++) {
+          if (u.data[3][j] !== api(Math.round(u.data[0][j] / dt))) mismatches += 1;
+        }
+        const all = Array.from({ length: e.length / 6 }, (_, i) => api(i));
+        const plotted = Array.from(u.data[3]);
+        return {
+          mismatches,
+          len: u.data[0].length,
+          ends: [u.data[0][0], u.data[0][u.data[0].length - 1]],
+          extremes: [Math.min(...plotted) === Math.min(...all), Math.max(...plotted) === Math.max(...all)],
+          shown: u.series.map((s) => s.show),
+        };
       });
-      assert.equal(plot.len, 20001);
-      assert.equal(plot.e, e);
+      assert.equal(plot.mismatches, 0);
+      assert.ok(plot.len > 200 && plot.len <= 20001, `${plot.len} points`);
+      assert.deepEqual(plot.ends, [0, 20]);
+      assert.deepEqual(plot.extremes, [true, true]);
       assert.equal(plot.shown[4], n !== 1, 'W_f series shown only with forcing');
     }
   } finally {
@@ -123,7 +142,7 @@ test('the integrator-error figure: report’s Euler gains ~20 % on experiment 1,
       let dx = 0;
       for (let i = 0; i < rows.length / 5; i++) dx = Math.max(dx, Math.abs(rows[i * 5 + 1] - r[i * 5 + 1]));
       const plot = window.cartPendulum.teaching.instrumentPlots().drift;
-      return { text: d.textContent, end: Number(d.dataset.end), api, dx, shownDx: Number(v.dataset.dx), dev: v.textContent, last: plot.data[1][20000] };
+      return { text: d.textContent, end: Number(d.dataset.end), api, dx, shownDx: Number(v.dataset.dx), dev: v.textContent, last: plot.data[1][plot.data[1].length - 1] };
     });
     assert.ok(euler.end > 15 && euler.end < 25, `Euler drift ${euler.end} %`);
     close(euler.end, euler.api, 1e-12);
@@ -201,12 +220,14 @@ test('compare mode: “sin vs cos” overlays two different runs with a legend, 
     const series = await page.evaluate(() => window.cartPendulum.teaching.plotSeries());
     for (const s of series) {
       assert.deepEqual(s.shown, [true, true, true]);
-      assert.equal(s.a.length, 20001);
-      assert.equal(s.b.length, 20001);
+      assert.ok(s.a.length > 200 && s.a.length === s.b.length && s.t.length === s.a.length);
+      assert.deepEqual([s.t[0], s.t[s.t.length - 1]], [0, 20]);
       assert.notDeepEqual(s.a, s.b);
     }
     const rowsB = await page.evaluate(() => window.cartPendulum.teaching.rowsB());
-    assert.equal(series[0].b[12345], rowsB[12345 * 5 + 1], 'B on the x plot is run B');
+    const xs = series[0];
+    const offB = xs.t.filter((t, j) => xs.b[j] !== rowsB[Math.round(t / 0.001) * 5 + 1]).length;
+    assert.equal(offB, 0, 'B on the x plot is run B at every plotted time');
     // The report's experiments 2 and 3 side by side: 0 and 19 reversals.
     assert.equal(await page.locator('#reversals-a').textContent(), '0');
     assert.equal(await page.locator('#reversals-b').textContent(), '19');
@@ -328,8 +349,9 @@ test('phase portraits hold the whole run and their dot follows playback', async 
           hidden: dot.hidden,
         };
       });
-      assert.equal(at.len, 20001);
-      assert.equal(at.xlen, 20001);
+      // Thinned to a few thousand points of the whole run, first and last included.
+      assert.ok(at.len >= 2000 && at.len <= 20001, `${at.len} points`);
+      assert.ok(at.xlen >= 2000 && at.xlen <= 20001, `${at.xlen} points`);
       assert.equal(at.hidden, false);
       // style.transform keeps a few decimals of the pixel position.
       close(at.got[0], at.want[0], 0, 1e-3);
@@ -414,7 +436,7 @@ test('damping controls (labelled with units, default 0) change the run and the e
       return {
         x: cp.rows()[10000 * 5 + 1],
         wdShown: u.series[5].show,
-        wd: u.data[5][20000],
+        wd: u.data[5][u.data[5].length - 1],
         apiWd: e[last + 5],
         balance: e[last + 2] - e[last + 4] + e[last + 5] - e[2],
         e0: e[2],

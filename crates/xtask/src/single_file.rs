@@ -94,7 +94,11 @@ pub fn build(inputs: &Inputs) -> Result<String> {
             // from disk there is no server and nothing remote to guard against.
             continue;
         }
-        if trimmed.starts_with("<script type=\"module\"") {
+        if trimmed.starts_with("<script type=\"module\"")
+            || trimmed.starts_with("<link rel=\"modulepreload\"")
+            || trimmed.starts_with("<link rel=\"preload\"")
+        {
+            // Everything these load is inlined below.
             continue;
         }
         if let Some(href) = attr(trimmed, "<link rel=\"stylesheet\"", "href") {
