@@ -65,6 +65,10 @@ export async function openPage(browser, path = '') {
       page.consoleErrors.push(`http ${res.status()}: ${res.url()}`);
     }
   });
+  // A load is ~2 s here; once, on a CI machine whose two cores were busy with builds, the
+  // first load of a run took over playwright's 30 s default. Waiting longer costs nothing
+  // when all is well.
+  page.setDefaultNavigationTimeout(90_000);
   page.mainResponse = await page.goto(new URL(path, BASE_URL).href);
   return page;
 }
