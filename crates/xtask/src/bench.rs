@@ -576,15 +576,16 @@ missed.
 
 const WHY_WASM_VS_NATIVE: &str = "
 - **wasm vs native.** Natively criterion times only `Config::write_rows` into a reused
-  buffer. `Simulator.run` also fills the force column (20 001 more `libm::sin` calls,
-  ~0.1 ms), frames the scene, and copies the 800 KB of rows out to a new `Float64Array`
-  (`__wbg_new_from_slice`: 0.1–0.4 ms, almost all of it the page faults of a fresh 800 KB
-  buffer, as `new Float64Array(n)` filled in JS costs the same). The stepping itself runs
-  about 1.2× (seed-euler) to 1.4× (rk4) slower than native: for rk4, `libm` `sin`, `cos`
-  and `rem_pio2` compiled to wasm are 53 % of the wasm time. wasm-opt `-O3` instead of
-  `-Oz` gained under 5 % (within noise) at the same size, so it was not changed. The owned
-  copy is the API's contract (the page keeps the rows while the next run starts); the
-  trig floor is the physics crate's `libm`, kept for bit-identical native and wasm results.
+  buffer. `Simulator.run` also validates the config, frames the scene and copies the 800 KB
+  of rows out to a new `Float64Array` (`__wbg_new_from_slice`: 0.1–0.4 ms, almost all of it
+  the page faults of a fresh 800 KB buffer, as `new Float64Array(n)` filled in JS costs the
+  same); the force column is computed only when asked for. The stepping itself runs about
+  1.2× (seed-euler) to 1.4× (rk4) slower than native: `libm`'s `sin`, `cos` and `rem_pio2`
+  compiled to wasm are about half of the wasm time (one `sincos` per evaluation since
+  the physics crate stopped computing sin θ three times). wasm-opt `-O3` instead of `-Oz`
+  gained under 5 % (within noise), so it was not changed. The owned copy is the API's
+  contract (the page keeps the rows while the next run starts); the trig floor is `libm`,
+  kept for bit-identical native and wasm results.
 ";
 
 const WHY_WASM_VS_JS: &str = "
@@ -598,24 +599,24 @@ const WHY_WASM_VS_JS: &str = "
 ";
 
 const WHY_SLIDER: &str = "
-- **Slider to redraw.** A CPU profile of 60 `input` events on `#m2` (rk4, 20 001 samples;
-  inclusive ms per event, inflated by the profiler and by other jobs on the machine):
-  uPlot's `_commit`, drawing every plot's 20 001-point series, 15.3; the teaching and
-  instruments panels' per-run work (`teaching.js` `afterRun` 11.0, of which `setRuns` 5.7,
-  `analyse` 4.5, the wasm `energies` 3.9); the wasm `run` call 6.4, of which the copy-out 3.4;
-  garbage collection of the ~2 MB of typed arrays each run allocates 6.9; the scene 2.3;
-  `updatePlots`' copies 0.7. The wasm run alone is ~3 ms, so 8 ms at p95 needs plots that
-  draw a decimated series (one min/max pair per pixel column, ~1 000 points instead of
-  20 001), panels that recompute only what is visible, and fewer per-run copies; those are
-  changes to page modules other engineers own, not made here.
+- **Slider to redraw.** The plots now draw data thinned to their width (first, last,
+  smallest and largest sample per pixel column), which took the p50 from ~21 ms to
+  ~15 ms (the earlier figure was measured with other jobs on the machine, so part of that is
+  noise).
+  A profile before that change (inclusive ms per event on `#m2`, rk4, 20 001 samples,
+  inflated by the profiler): the teaching and instruments panels' per-run work
+  (`teaching.js` `afterRun` 11.0, of which `setRuns` 5.7, `analyse` 4.5, the wasm
+  `energies` 3.9); the wasm `run` call 6.4, of which the copy-out 3.4; garbage collection
+  of the ~2 MB of typed arrays each run allocates 6.9; the scene 2.3. The wasm run alone is
+  ~2–3 ms, so 8 ms at p95 needs the panels to recompute only what is visible (or in idle
+  time after the main plots) and fewer per-run copies; not done yet.
 ";
 
 const WHY_FIRST_FRAME: &str = "
-- **First frame.** The module graph is discovered in three round trips (`app.js` → its
-  imports → `uPlot.esm.js`, `instruments.js`, …), each ~60–90 ms on this loaded machine,
-  and the wasm fetch starts only after the whole graph has loaded (~290 ms in); compile,
-  the first rk4 run and the first draws follow. `<link rel=\"modulepreload\">` for every
-  module and a `<link rel=\"preload\" as=\"fetch\" crossorigin>` for the wasm in
-  `index.html` would flatten the waterfall to one round trip; `index.html` is being
-  changed by others, so this is left to them.
+- **First frame.** `index.html` now preloads every module and the wasm, so the module
+  graph no longer arrives in three round trips (p50 ~520 ms before, on a busier machine;
+  ~325 ms after). What
+  remains is the wasm compile, the first rk4 run with its reference and energy work, the
+  first draws of nine plots and the 42 KB (gzipped) of uPlot; a first frame that draws the
+  scene before building the instrument plots would meet the budget.
 ";
