@@ -76,8 +76,10 @@ export function thinForWidth(data, width) {
   const buckets = Math.max(100, Math.round(width));
   if (n <= 4 * buckets) return data;
   const size = Math.ceil(n / buckets);
-  const ys = data.slice(1).filter((y) => y && y.length === n);
-  const keep = [];
+  // A column given twice (hidden run-B placeholders repeat run A's) is scanned once.
+  const ys = [...new Set(data.slice(1).filter((y) => y && y.length === n))];
+  const keep = new Int32Array(buckets * (2 + 2 * ys.length) + 2);
+  let kept = 0;
   const picks = [];
   for (let start = 0; start < n; start += size) {
     const end = Math.min(n, start + size);
@@ -86,18 +88,32 @@ export function thinForWidth(data, width) {
     for (const y of ys) {
       let lo = -1;
       let hi = -1;
+      let loV = Infinity;
+      let hiV = -Infinity;
       for (let i = start; i < end; i++) {
         const v = y[i];
-        if (v == null || Number.isNaN(v)) continue;
-        if (lo < 0 || v < y[lo]) lo = i;
-        if (hi < 0 || v > y[hi]) hi = i;
+        // uPlot.join's gaps are null, which would compare as 0; NaN fails both tests.
+        if (v == null) continue;
+        if (v < loV) {
+          loV = v;
+          lo = i;
+        }
+        if (v > hiV) {
+          hiV = v;
+          hi = i;
+        }
       }
       if (lo >= 0) picks.push(lo, hi);
     }
     picks.sort((a, b) => a - b);
-    for (const i of picks) if (keep[keep.length - 1] !== i) keep.push(i);
+    for (const i of picks) if (kept === 0 || keep[kept - 1] !== i) keep[kept++] = i;
   }
-  return data.map((col) => (col && col.length === n ? Float64Array.from(keep, (i) => col[i]) : col));
+  return data.map((col) => {
+    if (!col || col.length !== n) return col;
+    const out = new Float64Array(kept);
+    for (let j = 0; j < kept; j++) out[j] = col[keep[j]];
+    return out;
+  });
 }
 
 /** Every k-th point of an (x, y) path, and its last, so that at most `max` remain. */
