@@ -1,23 +1,13 @@
 // The controls drive the simulation: every one changes what is plotted, presets set the
 // report's values, and a refused value is explained next to its control while the last
 // good run stays on screen.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, openPage } from './support/browser.mjs';
+import { sharedBrowser, openReadyPage } from './support/browser.mjs';
 
-let browser;
-before(async () => {
-  browser = await launch();
-});
-after(async () => {
-  await browser?.close();
-});
+const browser = sharedBrowser();
 
-async function open() {
-  const page = await openPage(browser);
-  await page.waitForFunction(() => window.cartPendulum?.ready === true);
-  return page;
-}
+const open = () => openReadyPage(browser());
 
 // A fingerprint of what the three plots show (sample count and weighted sums of x, θ, f),
 // computed in the page so the test compares a short string, not 60 000 numbers.

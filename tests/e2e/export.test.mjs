@@ -1,19 +1,13 @@
 // Export: the CSV is exactly what Simulator.run returns, the GIF is the report's (a frame
 // every 0.1 s, 0.05 s each, looping), the plots come out as a PNG, and the page stays
 // responsive while the GIF encodes and can cancel it.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
-import { launch, openPage } from './support/browser.mjs';
+import { sharedBrowser, openPage } from './support/browser.mjs';
 import { parseGif } from './support/gif.mjs';
 
-let browser;
-before(async () => {
-  browser = await launch();
-});
-after(async () => {
-  await browser?.close();
-});
+const browser = sharedBrowser();
 
 async function ready(page) {
   await page.waitForFunction(() => window.cartPendulum?.ready === true);
@@ -25,7 +19,7 @@ async function downloadOf(page, selector, timeout = 120_000) {
 }
 
 test("the CSV of experiment 2 under the report's Euler is Simulator.run's rows, f and E", async () => {
-  const page = await openPage(browser);
+  const page = await openPage(browser());
   try {
     await ready(page);
     await page.selectOption('#preset', '2');
@@ -76,7 +70,7 @@ test("the CSV of experiment 2 under the report's Euler is Simulator.run's rows, 
 });
 
 test('the GIF decodes with a frame every 0.1 s of the run, delay 5 and an endless loop', async () => {
-  const page = await openPage(browser);
+  const page = await openPage(browser());
   try {
     await ready(page);
     assert.equal(await page.locator('#export-gif').textContent(), 'Animation as GIF');
@@ -116,7 +110,7 @@ test('the GIF decodes with a frame every 0.1 s of the run, delay 5 and an endles
 });
 
 test('the GIF encoder is not loaded until asked for, and Cancel stops an export', async () => {
-  const page = await openPage(browser);
+  const page = await openPage(browser());
   try {
     await ready(page);
     const before = page.requestedUrls.map((u) => new URL(u).pathname);
@@ -140,7 +134,7 @@ test('the GIF encoder is not loaded until asked for, and Cancel stops an export'
 });
 
 test('the plots export as one PNG with every plot and its caption', async () => {
-  const page = await openPage(browser);
+  const page = await openPage(browser());
   try {
     await ready(page);
     const { name, bytes } = await downloadOf(page, '#export-png');

@@ -1,23 +1,13 @@
 // The teaching instruments (issue 4): every number the page shows is the binding's, the
 // report's lessons come out as measured (energy drift, reversal counts), compare mode
 // overlays two runs, and drag-to-set works by pointer and by keyboard.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, openPage } from './support/browser.mjs';
+import { sharedBrowser, openReadyPage } from './support/browser.mjs';
 
-let browser;
-before(async () => {
-  browser = await launch();
-});
-after(async () => {
-  await browser?.close();
-});
+const browser = sharedBrowser();
 
-async function open() {
-  const page = await openPage(browser);
-  await page.waitForFunction(() => window.cartPendulum?.ready === true);
-  return page;
-}
+const open = () => openReadyPage(browser());
 
 async function done(page) {
   assert.deepEqual(page.consoleErrors, []);

@@ -1,16 +1,10 @@
 // The page as a whole: it loads cleanly, every control is labelled with its unit and
 // reachable by keyboard, and the scene canvas is sized for the screen's pixel ratio.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, openPage, BASE_URL } from './support/browser.mjs';
+import { sharedBrowser, openPage, BASE_URL } from './support/browser.mjs';
 
-let browser;
-before(async () => {
-  browser = await launch();
-});
-after(async () => {
-  await browser?.close();
-});
+const browser = sharedBrowser();
 
 async function ready(page) {
   await page.waitForFunction(() => window.cartPendulum?.ready === true);
@@ -34,7 +28,7 @@ const LABELS = {
 };
 
 test('the page loads with no console error, no failed request, and its favicon, wasm and uPlot', async () => {
-  const page = await openPage(browser);
+  const page = await openPage(browser());
   try {
     await ready(page);
     // One animation frame later the first scene is on screen.
@@ -62,7 +56,7 @@ test('the page loads with no console error, no failed request, and its favicon, 
 });
 
 test('the page opens on experiment 2 under RK4 with the report values in the controls', async () => {
-  const page = await openPage(browser);
+  const page = await openPage(browser());
   try {
     await ready(page);
     assert.equal(await page.locator('#preset').inputValue(), '2');
@@ -90,7 +84,7 @@ test('the page opens on experiment 2 under RK4 with the report values in the con
 });
 
 test('every control has a visible label with its unit, and the plots name their axes with units', async () => {
-  const page = await openPage(browser);
+  const page = await openPage(browser());
   try {
     await ready(page);
     for (const [id, text] of Object.entries(LABELS)) {
@@ -124,7 +118,7 @@ test('every control has a visible label with its unit, and the plots name their 
 });
 
 test('Tab reaches every control, and a focused slider moves with the arrow keys', async () => {
-  const page = await openPage(browser);
+  const page = await openPage(browser());
   try {
     await ready(page);
     const wanted = new Set([
@@ -157,7 +151,7 @@ test('Tab reaches every control, and a focused slider moves with the arrow keys'
 });
 
 test('on a 2× screen the scene canvas backing store is its CSS size times devicePixelRatio', async () => {
-  const page = await browser.newPage({ deviceScaleFactor: 2, viewport: { width: 1400, height: 900 } });
+  const page = await browser().newPage({ deviceScaleFactor: 2, viewport: { width: 1400, height: 900 } });
   try {
     await page.goto(BASE_URL);
     await ready(page);

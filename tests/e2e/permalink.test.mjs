@@ -1,16 +1,10 @@
 // Permalinks: the URL holds the whole state and follows every change; opening it restores
 // the state exactly; a bad field falls back to its default with a note naming it and why.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, openPage } from './support/browser.mjs';
+import { sharedBrowser, openPage } from './support/browser.mjs';
 
-let browser;
-before(async () => {
-  browser = await launch();
-});
-after(async () => {
-  await browser?.close();
-});
+const browser = sharedBrowser();
 
 async function ready(page) {
   await page.waitForFunction(() => window.cartPendulum?.ready === true);
@@ -73,7 +67,7 @@ async function checkControls(page, state) {
 }
 
 test('a link with every field opens that exact state, and the URL follows edits', async () => {
-  const page = await openPage(browser, query(STATE));
+  const page = await openPage(browser(), query(STATE));
   try {
     await ready(page);
     assert.deepEqual(await page.evaluate(() => window.cartPendulum.config()), STATE);
@@ -93,7 +87,7 @@ test('a link with every field opens that exact state, and the URL follows edits'
     const edited = await page.evaluate(() => window.cartPendulum.config());
     const link = page.url();
 
-    const fresh = await openPage(browser, link);
+    const fresh = await openPage(browser(), link);
     try {
       await ready(fresh);
       assert.deepEqual(await fresh.evaluate(() => window.cartPendulum.config()), edited);
@@ -114,7 +108,7 @@ test('a link with every field opens that exact state, and the URL follows edits'
 
 test('a bad link opens with defaults for its bad fields and a note naming each', async () => {
   const evil = encodeURIComponent('<img src=x onerror="window.pwned=1">');
-  const page = await openPage(browser, `?m2=-1&dt=abc&bogus=1&l=0.8&${evil}=2&integrator=warp`);
+  const page = await openPage(browser(), `?m2=-1&dt=abc&bogus=1&l=0.8&${evil}=2&integrator=warp`);
   try {
     await ready(page);
     const note = page.locator('#permalink-note');
@@ -148,7 +142,7 @@ test('a bad link opens with defaults for its bad fields and a note naming each',
 });
 
 test('fields fine alone but too many samples together drop the one the core names', async () => {
-  const page = await openPage(browser, '?dt=0.00001&duration=600');
+  const page = await openPage(browser(), '?dt=0.00001&duration=600');
   try {
     await ready(page);
     const text = (await page.locator('#permalink-note-list li').allTextContents()).join('\n');
@@ -162,7 +156,7 @@ test('fields fine alone but too many samples together drop the one the core name
 });
 
 test('"Copy link" puts the current link on the clipboard and says so', async () => {
-  const context = await browser.newContext({ permissions: ['clipboard-read', 'clipboard-write'] });
+  const context = await browser().newContext({ permissions: ['clipboard-read', 'clipboard-write'] });
   const page = await context.newPage();
   try {
     await page.goto(new URL('?m2=0.9', process.env.CART_PENDULUM_URL).href);
@@ -179,7 +173,7 @@ test('"Copy link" puts the current link on the clipboard and says so', async () 
 });
 
 test("compare mode's run B is in the link too, and its CSV is run B's rows", async () => {
-  const page = await openPage(browser, '?m2=0.5&compare=1&B.m2=1&B.waveform=cos&B.dt=oops&B.nope=3');
+  const page = await openPage(browser(), '?m2=0.5&compare=1&B.m2=1&B.waveform=cos&B.dt=oops&B.nope=3');
   try {
     await ready(page);
     const compare = await page.evaluate(() => window.cartPendulum.teaching?.compare?.() ?? null);
@@ -196,7 +190,7 @@ test("compare mode's run B is in the link too, and its CSV is run B's rows", asy
       return p.get('compare') === '1' && p.get('B.m2') === '1' && p.get('B.waveform') === 'cos' && p.get('m2') === '0.5';
     });
     // The link reopens the same pair of runs.
-    const fresh = await openPage(browser, page.url());
+    const fresh = await openPage(browser(), page.url());
     try {
       await ready(fresh);
       const again = await fresh.evaluate(() => window.cartPendulum.teaching.compare());

@@ -1,22 +1,12 @@
 // Playback: Play moves the scene and the readouts, Pause holds them, Step advances one
 // frame, Reset and the scrubber move the time, Space toggles, and the plots' playhead follows.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, openPage } from './support/browser.mjs';
+import { sharedBrowser, openReadyPage } from './support/browser.mjs';
 
-let browser;
-before(async () => {
-  browser = await launch();
-});
-after(async () => {
-  await browser?.close();
-});
+const browser = sharedBrowser();
 
-async function open() {
-  const page = await openPage(browser);
-  await page.waitForFunction(() => window.cartPendulum?.ready === true);
-  return page;
-}
+const open = () => openReadyPage(browser());
 
 /** Resolves after `n` animation frames: synchronises on rendering, not on a clock. */
 async function frames(page, n) {

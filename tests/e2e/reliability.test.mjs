@@ -1,20 +1,14 @@
 // Reliability and security in the served page: bad input never kills the wasm instance,
 // the CSP really blocks inline code, no request leaves the origin, URL text is never
 // parsed as HTML, and a tab that comes back from the background does not fast-forward.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, openPage, BASE_URL } from './support/browser.mjs';
+import { sharedBrowser, openPage, BASE_URL } from './support/browser.mjs';
 
-let browser;
-before(async () => {
-  browser = await launch();
-});
-after(async () => {
-  await browser?.close();
-});
+const browser = sharedBrowser();
 
 async function open(path = '', init) {
-  const context = await browser.newContext();
+  const context = await browser().newContext();
   if (init) await context.addInitScript(init);
   const page = await openPage(context, path);
   await page.waitForFunction(() => window.cartPendulum?.ready === true);

@@ -1,18 +1,12 @@
 // The server and page exist at all: the rest of the e2e suite builds on this.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, openPage, BASE_URL } from './support/browser.mjs';
+import { sharedBrowser, openPage, BASE_URL } from './support/browser.mjs';
 
-let browser;
-before(async () => {
-  browser = await launch();
-});
-after(async () => {
-  await browser?.close();
-});
+const browser = sharedBrowser();
 
 test('the page is served with status 200 and the production headers', async () => {
-  const page = await openPage(browser);
+  const page = await openPage(browser());
   try {
     const res = page.mainResponse;
     assert.ok(res, `no response for ${BASE_URL}`);

@@ -1,20 +1,14 @@
 // A long session: play at 4× for minutes while a "student" keeps moving a slider, and check
 // that neither the JS heap nor the wasm memory grows. CART_PENDULUM_SOAK_SECONDS sets the
 // length (default 150 s; `cargo xtask test` uses the default).
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, openPage } from './support/browser.mjs';
+import { sharedBrowser, openPage } from './support/browser.mjs';
 
 const SOAK_S = Number(process.env.CART_PENDULUM_SOAK_SECONDS ?? 150);
 const WARM_UP_S = Math.min(20, SOAK_S / 4);
 
-let browser;
-before(async () => {
-  browser = await launch();
-});
-after(async () => {
-  await browser?.close();
-});
+const browser = sharedBrowser();
 
 /** JS heap after a full garbage collection, and the wasm memory size, in bytes. */
 async function memory(page, cdp) {
@@ -25,7 +19,7 @@ async function memory(page, cdp) {
 }
 
 test(`playing at 4× for ${SOAK_S} s with slider changes keeps JS heap and wasm memory flat`, { timeout: (SOAK_S + 120) * 1000 }, async () => {
-  const page = await openPage(browser);
+  const page = await openPage(browser());
   try {
     await page.waitForFunction(() => window.cartPendulum?.ready === true);
     const cdp = await page.context().newCDPSession(page);

@@ -1,5 +1,6 @@
 // Shared by the e2e tests: one way to start Debian's Chromium and open a page
 // of the site, so every test sees the same flags and collects the same errors.
+import { before, after } from 'node:test';
 import { chromium } from 'playwright-core';
 
 /** Where `cargo xtask test` serves dist/; set by it, or by hand for a server you started. */
@@ -70,5 +71,27 @@ export async function openPage(browser, path = '') {
   // when all is well.
   page.setDefaultNavigationTimeout(90_000);
   page.mainResponse = await page.goto(new URL(path, BASE_URL).href);
+  return page;
+}
+
+/**
+ * One Chromium for the calling test file: started before its first test and closed after
+ * its last. Returns a getter, since the browser exists only once `before` has run.
+ */
+export function sharedBrowser() {
+  let browser;
+  before(async () => {
+    browser = await launch();
+  });
+  after(async () => {
+    await browser?.close();
+  });
+  return () => browser;
+}
+
+/** `openPage`, then waits until the page's app has started (its test hook is ready). */
+export async function openReadyPage(target, path = '') {
+  const page = await openPage(target, path);
+  await page.waitForFunction(() => window.cartPendulum?.ready === true);
   return page;
 }
