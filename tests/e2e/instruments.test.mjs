@@ -405,6 +405,36 @@ test('drag the bob to set θ₀ and the cart to set x₀; the arrow keys on the 
   }
 });
 
+test('a finger on a touch screen drags the bob to set θ₀ as the mouse does', async () => {
+  const context = await browser().newContext({ hasTouch: true, isMobile: false, viewport: { width: 1400, height: 1000 } });
+  const page = await openReadyPage(context);
+  try {
+    await selectPreset(page, 2);
+    await page.locator('#scene').scrollIntoViewIfNeeded();
+    const box = await page.locator('#scene').boundingBox();
+    const { bob, pivot } = await page.evaluate(() => window.cartPendulum.teaching.figurePixels());
+    // Real touch input (touchstart/move/end), which Chromium turns into touch pointer events.
+    const cdp = await context.newCDPSession(page);
+    const touch = (type, x, y) =>
+      cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x: box.x + x, y: box.y + y }] });
+    await touch('touchStart', bob[0], bob[1]);
+    // Down and to the left of the hinge at 45° from the vertical: θ₀ = −45°.
+    const target = [pivot[0] - 40, pivot[1] + 40];
+    for (let k = 1; k <= 4; k++) {
+      await touch('touchMove', bob[0] + ((target[0] - bob[0]) * k) / 4, bob[1] + ((target[1] - bob[1]) * k) / 4);
+    }
+    await page.waitForFunction(() => Math.abs(window.cartPendulum.config().theta0 + Math.PI / 4) < 1e-12);
+    await touch('touchEnd', 0, 0);
+    assert.equal(await page.locator('#theta0-number').inputValue(), '-45');
+    // The page did not scroll or zoom under the finger: the scene is where it was.
+    const after = await page.locator('#scene').boundingBox();
+    assert.deepEqual([after.x, after.y], [box.x, box.y]);
+    assert.deepEqual(page.consoleErrors, []);
+  } finally {
+    await context.close();
+  }
+});
+
 test('damping controls (labelled with units, default 0) change the run and the energy plot shows W_d with the balance holding', async () => {
   const page = await open();
   try {
