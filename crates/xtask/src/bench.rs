@@ -182,6 +182,7 @@ fn browser(repo: &Repo) -> Result<Value> {
     )?;
     let url = format!("http://{}/", server.addr());
     println!("serving {} at {url}", site.display());
+    cmd::flush_disk_writes();
     let mut c = Command::new("node");
     c.arg("tests/bench/browser.mjs")
         .arg(&url)

@@ -56,3 +56,12 @@ pub fn probe(cmd: &mut Command) -> Option<String> {
         .success()
         .then(|| String::from_utf8_lossy(&out.stdout).into_owned())
 }
+
+/// Writes the machine's dirty page cache to disk before a browser starts.
+///
+/// Measured here: with ~2.4 GB of unwritten build output (a fresh clone's `target/`),
+/// headless Chromium's first page load stalled for over 90 s, while `sync` itself took
+/// under a second and the same load then took 2 s. Best effort: without `sync`, go on.
+pub fn flush_disk_writes() {
+    let _ = Command::new("sync").status();
+}

@@ -40,7 +40,12 @@ enum Command {
         port: u16,
     },
     /// Run every check and test: fmt, clippy, native, no_std, wasm, dist, e2e.
-    Test,
+    Test {
+        /// Run only the steps whose name contains this text (tools are still ensured),
+        /// e.g. `--only e2e` to rerun the browser tests against the current dist/.
+        #[arg(long, value_name = "TEXT")]
+        only: Option<String>,
+    },
     /// Native and in-browser performance figures against their budgets; writes bench/RESULTS.md.
     Bench,
 }
@@ -128,7 +133,7 @@ fn run(command: Command, repo: &Repo) -> Result<()> {
             server.wait();
             Ok(())
         }
-        Command::Test => test::run(repo),
+        Command::Test { only } => test::run(repo, only.as_deref()),
         Command::Bench => bench::run(repo),
     }
 }

@@ -45,15 +45,24 @@ const CHROMIUM_ARGS: &[&str] = &[
 /// Per-test limit for e2e tests: generous for a page run on 2 cores, finite for a hang.
 const E2E_TEST_TIMEOUT: &str = "--test-timeout=180000";
 
-/// Runs all steps; the error names the first that failed.
-pub fn run(repo: &Repo) -> Result<()> {
+/// Runs all steps (or, with `only`, the tools step and those whose name contains it); the
+/// error names the first that failed.
+pub fn run(repo: &Repo, only: Option<&str>) -> Result<()> {
     for (i, (name, step)) in STEPS.iter().enumerate() {
+        if let Some(text) = only {
+            if i > 0 && !name.contains(text) {
+                continue;
+            }
+        }
         println!("\n==> {name}");
         if let Err(err) = step(repo) {
             bail!("step {}/{} `{name}` failed: {err:#}", i + 1, STEPS.len());
         }
     }
-    println!("\n==> all {} steps passed", STEPS.len());
+    match only {
+        None => println!("\n==> all {} steps passed", STEPS.len()),
+        Some(text) => println!("\n==> the steps matching `{text}` passed"),
+    }
     Ok(())
 }
 
@@ -261,6 +270,7 @@ fn e2e(repo: &Repo) -> Result<()> {
     )?;
     let url = format!("http://{}/", server.addr());
     println!("serving dist/ at {url}");
+    cmd::flush_disk_writes();
     // Node 20's runner takes files, not globs, so pass them explicitly. A failed test
     // that leaves a browser open must not keep the run alive until CI's time limit:
     // each test gets a timeout, and each file's process exits when its tests are done.
