@@ -61,6 +61,8 @@ export function createTeaching(ctx) {
   let runA = null;
   let scene = null; // what the canvas is drawn with: framed to A and B
   let frozen = null; // the framing kept while dragging, so the figure follows the pointer
+  let follow = null; // "Follow the cart": a framing around the cart, rebuilt every frame
+  let shown = null; // the framing the canvas shows now: what drag-to-set and tests map with
 
   function runB() {
     return compare.state.run;
@@ -98,6 +100,7 @@ export function createTeaching(ctx) {
     }
     if (scene && scene !== frozen) scene.free();
     scene = new Scene(l, lo, hi, f);
+    shown = null; // until the next frame is drawn, map with the new framing
   }
 
   const compare = createCompare({
@@ -126,19 +129,59 @@ export function createTeaching(ctx) {
   wireDrag({
     canvas: $('scene'),
     figure,
-    scene: () => frozen ?? scene,
+    scene: () => frozen ?? shown ?? scene,
     begin() {
       ctx.pause();
       ctx.seek(0);
-      frozen = scene;
+      frozen = shown ?? scene;
     },
     end() {
-      if (frozen !== scene) frozen?.free();
+      if (frozen !== scene && frozen !== follow) frozen?.free();
       frozen = null;
       ctx.render();
     },
     set: (field, value) => ctx.set(field, value),
   });
+
+  const followCart = $('follow-cart');
+  followCart.addEventListener('change', () => ctx.render());
+
+  /** The report's framing for a cart standing at `x`, at the run's force scale. */
+  function followView(x) {
+    if (follow && follow !== frozen) follow.free();
+    follow = new Scene(scene.l, x, x, scene.forceMax);
+    return follow;
+  }
+
+  /** Ticks on the track every "nice" fraction of the rod length, labelled in metres, so
+   * that motion shows in a view that moves with the cart. */
+  function drawTrackScale(ctx2d, view, w, h, l) {
+    const raw = l / 2;
+    const pow = 10 ** Math.floor(Math.log10(raw));
+    const step = [1, 2, 5, 10].map((k) => k * pow).find((v) => v >= raw);
+    const left = view.xMin - 2 * l;
+    const right = view.xMax + 2 * l;
+    ctx2d.save();
+    ctx2d.strokeStyle = '#495057';
+    ctx2d.fillStyle = '#495057';
+    ctx2d.lineWidth = 1;
+    ctx2d.font = '12px system-ui, sans-serif';
+    ctx2d.textAlign = 'center';
+    ctx2d.textBaseline = 'top';
+    for (let k = Math.ceil(left / step); k * step <= right; k++) {
+      const [px, py] = view.toPixel(w, h, k * step, 0);
+      if (px < 0 || px > w) continue;
+      ctx2d.beginPath();
+      ctx2d.moveTo(px, py);
+      ctx2d.lineTo(px, py + (k % 2 === 0 ? 10 : 6));
+      ctx2d.stroke();
+      // Labels too close to an edge would be cut in half.
+      if (k % 2 === 0 && px > 24 && px < w - 24) {
+        ctx2d.fillText(`${Number((k * step).toPrecision(6))} m`, px, py + 12);
+      }
+    }
+    ctx2d.restore();
+  }
 
   function drawGhost(ctx2d, view, w, h, r) {
     const { l } = r;
@@ -183,10 +226,12 @@ export function createTeaching(ctx) {
 
     /** Paints A at sample `i`, and B's ghost at the same time, framed to both. */
     drawScene(ctx2d, i, w, h, ratio) {
-      const view = frozen ?? scene;
-      if (!runA || !view) return;
+      if (!runA || !scene) return;
       const a = rowAt(runA, i);
+      const view = frozen ?? (followCart.checked ? followView(a.x) : scene);
+      shown = view;
       view.draw(ctx2d, w, h, ratio, a.x, a.theta, a.f);
+      if (view !== scene) drawTrackScale(ctx2d, view, w, h, runA.config.l);
       const b = runB();
       if (b) drawGhost(ctx2d, view, w, h, { ...rowAt(b, indexAt(b, a.t)), l: b.config.l });
     },
@@ -240,7 +285,7 @@ export function createTeaching(ctx) {
       instrumentPlots: () => instruments.plots(),
       /** CSS pixels of run A's bob and hinge as drawn now: `{ bob: [px, py], pivot: [px, py] }`. */
       figurePixels: () => {
-        const view = frozen ?? scene;
+        const view = frozen ?? shown ?? scene;
         const c = $('scene');
         const r = rowAt(runA, indexAt(runA, app.time));
         const l = runA.config.l;

@@ -435,6 +435,40 @@ test('a finger on a touch screen drags the bob to set θ₀ as the mouse does', 
   }
 });
 
+test('"Follow the cart" keeps the cart centred in a zoomed view that drag-to-set still maps', async () => {
+  const page = await open();
+  try {
+    await selectPreset(page, 2);
+    await seek(page, 20);
+    const measure = () =>
+      page.evaluate(() => {
+        const c = document.getElementById('scene');
+        const { bob, pivot } = window.cartPendulum.teaching.figurePixels();
+        return { w: c.clientWidth, bob, pivot };
+      });
+    // The report's framing spans the whole 10 m run: at t = 20 s the cart is at the far right.
+    const report = await measure();
+    assert.ok(report.pivot[0] > 0.8 * report.w, `report framing: pivot at ${report.pivot[0]} of ${report.w}`);
+    await page.locator('#follow-cart').check();
+    await page.waitForFunction(() => {
+      const c = document.getElementById('scene');
+      return Math.abs(window.cartPendulum.teaching.figurePixels().pivot[0] - c.clientWidth / 2) < 1;
+    });
+    const followed = await measure();
+    // Zoomed: the rod, hinge to bob, is many times longer on screen.
+    const rod = (m) => Math.hypot(m.bob[0] - m.pivot[0], m.bob[1] - m.pivot[1]);
+    assert.ok(rod(followed) > 4 * rod(report), `rod ${rod(followed)} px vs ${rod(report)} px`);
+    // Still centred while playing from another time.
+    await seek(page, 7);
+    const later = await measure();
+    close(later.pivot[0], later.w / 2, 0, 1);
+    await page.locator('#follow-cart').uncheck();
+    await page.waitForFunction(() => window.cartPendulum.teaching.figurePixels().pivot[0] < document.getElementById('scene').clientWidth / 2);
+  } finally {
+    await done(page);
+  }
+});
+
 test('damping controls (labelled with units, default 0) change the run and the energy plot shows W_d with the balance holding', async () => {
   const page = await open();
   try {
