@@ -27,6 +27,11 @@ function rowAt(run, i) {
   return { t: run.rows[b], x: run.rows[b + 1], theta: run.rows[b + 2], xdot: run.rows[b + 3], thetadot: run.rows[b + 4], f: run.forces[i] };
 }
 
+/** The sample times of a run not yet analysed. */
+function times(run) {
+  return Float64Array.from({ length: run.samples }, (_, i) => run.rows[i * 5]);
+}
+
 function indexAt(run, t) {
   return Math.min(run.samples - 1, Math.max(0, Math.round(t / run.config.dt)));
 }
@@ -68,26 +73,22 @@ export function createTeaching(ctx) {
     return compare.state.run;
   }
 
-  /** Rebuilds B's plots, markers, instruments and the scene framing from the current runs. */
+  let pending = 0; // the animation frame that will bring the instruments up to date, or 0
+
+  /** What must follow a run at once: B's curves on the time plots and the scene's framing. */
   function refresh() {
     if (!runA) return;
     const b = runB();
-    if (b && !b.energies) analyse(b);
     app.plots.setRunB(
       b && {
-        t: b.t,
-        x: b.t.map((_, i) => b.rows[i * 5 + 1]),
-        theta: b.t.map((_, i) => b.rows[i * 5 + 2] * DEG),
+        t: b.t ?? times(b),
+        x: Float64Array.from({ length: b.samples }, (_, i) => b.rows[i * 5 + 1]),
+        theta: Float64Array.from({ length: b.samples }, (_, i) => b.rows[i * 5 + 2] * DEG),
         f: b.forces.slice(0, b.samples),
       },
     );
-    app.plots.setMarkers(markerPoints(runA), b ? markerPoints(b) : []);
-    $('reversals-a').textContent = String(runA.reversals.length);
-    $('reversals-b').textContent = b ? String(b.reversals.length) : '0';
-    $('reversals-b-box').hidden = !b;
     $('compare-legend').hidden = !b;
     $('readouts-b').hidden = !b;
-    instruments.setRuns(runA, b);
     // One framing for both runs, on A's rod length.
     const l = runA.config.l;
     let [lo, hi] = xRange(runA, l);
@@ -101,6 +102,31 @@ export function createTeaching(ctx) {
     if (scene && scene !== frozen) scene.free();
     scene = new Scene(l, lo, hi, f);
     shown = null; // until the next frame is drawn, map with the new framing
+    // The instruments' analysis and plots wait for the next frame, and a slider dragged
+    // faster than frames come computes them once per frame, not once per event.
+    if (!pending) pending = requestAnimationFrame(refreshInstruments);
+  }
+
+  /** Energies, reversals and deviation of both runs, then every instrument and marker. */
+  function refreshInstruments() {
+    pending = 0;
+    if (!runA) return;
+    if (!runA.energies) analyse(runA);
+    const b = runB();
+    if (b && !b.energies) analyse(b);
+    app.plots.setMarkers(markerPoints(runA), b ? markerPoints(b) : []);
+    $('reversals-a').textContent = String(runA.reversals.length);
+    $('reversals-b').textContent = b ? String(b.reversals.length) : '0';
+    $('reversals-b-box').hidden = !b;
+    instruments.setRuns(runA, b);
+    ctx.render();
+  }
+
+  /** Brings the instruments up to date now (the test hook reads them without waiting). */
+  function flush() {
+    if (!pending) return;
+    cancelAnimationFrame(pending);
+    refreshInstruments();
   }
 
   const compare = createCompare({
@@ -217,9 +243,10 @@ export function createTeaching(ctx) {
   }
 
   return {
-    /** After each run of A: analyse it, re-run B (it follows A), rebuild everything. */
+    /** After each run of A: re-run B (it follows A), reframe now, analyse in the next frame. */
     afterRun() {
-      runA = analyse({ sim: app.simulator, config: app.config, rows: app.rows, forces: app.forces, samples: app.samples });
+      // Analysed in the next frame (refreshInstruments); drawing needs only the rows.
+      runA = { sim: app.simulator, config: app.config, rows: app.rows, forces: app.forces, samples: app.samples };
       compare.rerun();
       refresh();
     },
@@ -251,7 +278,8 @@ export function createTeaching(ctx) {
         $('readout-b-thetadot').textContent = (r.thetadot * DEG).toFixed(1);
         $('readout-b-f').textContent = r.f.toFixed(3);
       }
-      if (runA) instruments.render(t, i, ib);
+      // While an update is pending the instruments still hold the previous runs.
+      if (runA && !pending) instruments.render(t, i, ib);
     },
 
     editingB: () => compare.editingB(),
@@ -272,8 +300,8 @@ export function createTeaching(ctx) {
         return runB()?.sim ?? null;
       },
       rowsB: () => runB()?.rows.slice() ?? null,
-      reversals: () => ({ a: Array.from(runA?.reversals ?? []), b: runB() ? Array.from(runB().reversals) : null }),
-      markers: () => app.plots.markers(),
+      reversals: () => (flush(), { a: Array.from(runA?.reversals ?? []), b: runB() ? Array.from(runB().reversals) : null }),
+      markers: () => (flush(), app.plots.markers()),
       plotSeries: () =>
         app.plots.instances().map((u) => ({
           shown: u.series.map((s) => s.show),
@@ -282,7 +310,7 @@ export function createTeaching(ctx) {
           b: Array.from(u.data[2] ?? []),
           a: Array.from(u.data[1] ?? []),
         })),
-      instrumentPlots: () => instruments.plots(),
+      instrumentPlots: () => (flush(), instruments.plots()),
       /** CSS pixels of run A's bob and hinge as drawn now: `{ bob: [px, py], pivot: [px, py] }`. */
       figurePixels: () => {
         const view = frozen ?? shown ?? scene;
