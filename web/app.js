@@ -1,5 +1,6 @@
 // The page: controls → config → Simulator (Rust/wasm) → plots, scene and readouts.
-import init, { Simulator, presets, integrators, limits } from './pkg/cart_pendulum_wasm.js';
+import { wasmReady } from './boot.js';
+import { Simulator, presets, integrators, limits } from './pkg/cart_pendulum_wasm.js';
 import { createPlots } from './plots.js';
 import { createTeaching } from './teaching.js';
 import { initPermalink, registerComparePart } from './permalink.js';
@@ -440,7 +441,7 @@ function exposeTestHook() {
 }
 
 async function main() {
-  app.wasm = await init();
+  app.wasm = await wasmReady;
   app.presets = presets();
   app.plots = createPlots(seek);
   buildMenus();

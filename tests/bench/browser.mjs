@@ -42,7 +42,8 @@ async function open(context, path) {
     }
   });
   page.errors = errors;
-  await page.goto(new URL(path, BASE).href);
+  // As in the e2e tests: a page load once stalled past 30 s right after heavy disk writes.
+  await page.goto(new URL(path, BASE).href, { timeout: 90_000 });
   await page.waitForFunction(() => document.body?.dataset.ready, null, { timeout: 60_000 });
   const ready = await page.evaluate(() => document.body.dataset.ready);
   if (ready !== 'true' || errors.length) {
@@ -136,7 +137,7 @@ async function firstFrame(browser) {
     const page = await context.newPage();
     const urls = [];
     page.on('request', (req) => urls.push(new URL(req.url()).pathname));
-    await page.goto(BASE);
+    await page.goto(BASE, { timeout: 90_000 });
     await page.waitForFunction(() => performance.getEntriesByName('cart-pendulum:first-frame').length > 0, null, {
       timeout: 60_000,
     });
