@@ -600,24 +600,22 @@ const WHY_WASM_VS_JS: &str = "
 ";
 
 const WHY_SLIDER: &str = "
-- **Slider to redraw.** The plots now draw data thinned to their width (first, last,
-  smallest and largest sample per pixel column), which took the p50 from ~21 ms to
-  ~15 ms (the earlier figure was measured with other jobs on the machine, so part of that is
-  noise).
-  A profile before that change (inclusive ms per event on `#m2`, rk4, 20 001 samples,
-  inflated by the profiler): the teaching and instruments panels' per-run work
-  (`teaching.js` `afterRun` 11.0, of which `setRuns` 5.7, `analyse` 4.5, the wasm
-  `energies` 3.9); the wasm `run` call 6.4, of which the copy-out 3.4; garbage collection
-  of the ~2 MB of typed arrays each run allocates 6.9; the scene 2.3. The wasm run alone is
-  ~2–3 ms, so 8 ms at p95 needs the panels to recompute only what is visible (or in idle
-  time after the main plots) and fewer per-run copies; not done yet.
+- **Slider to redraw.** Two changes brought this from p95 ~41 ms to the budget's edge:
+  the plots draw data thinned to their width (first, last, smallest and largest sample per
+  pixel column) instead of all 20 001 points, and the teaching instruments (energies,
+  reversals, the reference-run deviation, four more plots) are analysed and redrawn in the
+  next animation frame, once per frame however fast the slider moves. What an event still
+  costs: the wasm run (~2.2 ms for rk4, of which the 800 KB copy-out is a few tenths),
+  the time plots' thinning and paint (~2 ms), the scene, and garbage collection of the
+  run's typed arrays, which is what lands some events past 8 ms on this 2-core machine.
+  The instruments follow within the next frame (the `next animation frame` row).
 ";
 
 const WHY_FIRST_FRAME: &str = "
-- **First frame.** `index.html` now preloads every module and the wasm, so the module
-  graph no longer arrives in three round trips (p50 ~520 ms before, on a busier machine;
-  ~325 ms after). What
-  remains is the wasm compile, the first rk4 run with its reference and energy work, the
-  first draws of nine plots and the 42 KB (gzipped) of uPlot; a first frame that draws the
-  scene before building the instrument plots would meet the budget.
+- **First frame.** `index.html` preloads every module and the wasm, and `boot.js` starts the
+  wasm compile before the other modules run (p50 was ~520 ms, on a busier machine, before
+  the preloads). Marks in the page put the rest at: ~130–170 ms until the modules have run
+  (uPlot's 145 KB among them), 20–40 ms more for the compile, ~20 ms each to build the time
+  plots and the instrument plots, and ~40 ms for the first run and its drawing. Building
+  the instrument plots after the first frame would take off about 20 ms; not done yet.
 ";
