@@ -3,6 +3,7 @@ import { wasmReady } from './boot.js';
 import { Simulator, presets, integrators, limits } from './pkg/cart_pendulum_wasm.js';
 import { createPlots } from './plots.js';
 import { createTeaching } from './teaching.js';
+import { runConfig } from './compare.js';
 import { initPermalink, registerComparePart } from './permalink.js';
 import { initExport } from './export.js';
 
@@ -69,20 +70,14 @@ const app = {
 
 /** Runs `candidate`; on success it becomes the running config. Throws the core's Error. */
 function simulate(candidate) {
-  const sim = new Simulator(candidate);
-  let rows;
-  try {
-    rows = sim.run();
-  } catch (error) {
-    sim.free();
-    throw error;
-  }
+  const run = runConfig(candidate);
   app.simulator?.free();
-  app.simulator = sim;
-  app.config = sim.config();
-  app.rows = rows;
-  app.forces = sim.forces();
-  app.samples = sim.sampleCount();
+  app.simulator = run.sim;
+  app.config = run.config;
+  app.rows = run.rows;
+  app.forces = run.forces;
+  app.samples = run.samples;
+  const sim = run.sim;
   app.teaching.afterRun(); // instruments, compare mode's run B, reversal markers
   updatePlots();
   showDivergence(sim.divergenceMessage());

@@ -151,25 +151,9 @@ fn stage_site(repo: &Repo) -> Result<PathBuf> {
     if site.exists() {
         fs::remove_dir_all(&site).with_context(|| format!("removing {}", site.display()))?;
     }
-    copy_tree(&repo.dist(), &site)?;
-    copy_tree(&repo.root.join("tests/bench"), &site.join("bench"))?;
+    dist::copy_tree(&repo.dist(), &site)?;
+    dist::copy_tree(&repo.root.join("tests/bench"), &site.join("bench"))?;
     Ok(site)
-}
-
-fn copy_tree(from: &Path, to: &Path) -> Result<()> {
-    fs::create_dir_all(to).with_context(|| format!("creating {}", to.display()))?;
-    for entry in fs::read_dir(from).with_context(|| format!("reading {}", from.display()))? {
-        let entry = entry?;
-        let dest = to.join(entry.file_name());
-        if entry.file_type()?.is_dir() {
-            copy_tree(&entry.path(), &dest)?;
-        } else {
-            fs::copy(entry.path(), &dest).with_context(|| {
-                format!("copying {} to {}", entry.path().display(), dest.display())
-            })?;
-        }
-    }
-    Ok(())
 }
 
 fn browser(repo: &Repo) -> Result<Value> {

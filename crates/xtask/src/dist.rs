@@ -168,7 +168,8 @@ fn copy_web(b: &Build) -> Result<()> {
     copy_tree(&web, &b.out)
 }
 
-fn copy_tree(from: &Path, to: &Path) -> Result<()> {
+/// Copies the directory `from` into `to`, recursively, creating `to`.
+pub fn copy_tree(from: &Path, to: &Path) -> Result<()> {
     fs::create_dir_all(to).with_context(|| format!("creating {}", to.display()))?;
     for entry in fs::read_dir(from).with_context(|| format!("reading {}", from.display()))? {
         let entry = entry?;

@@ -1,28 +1,32 @@
 //! Static file server for dist/, with the headers the page ships with in
 //! production, so CSP and MIME mistakes show up in `serve` and in e2e tests.
 
-use std::fs::{self, File};
-use std::io;
-use std::net::SocketAddr;
+use std::fs;
+use std::io::{self, BufRead, BufReader, Write};
+use std::net::{SocketAddr, TcpListener, TcpStream};
 use std::path::{Component, Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::thread::{self, JoinHandle};
+use std::time::Duration;
 
-use anyhow::{anyhow, Context, Result};
-use tiny_http::{Header, Method, Request, Response, ResponseBox, Server};
+use anyhow::{Context, Result};
 
 /// The policy the deployed page must live under: no inline script or style,
 /// and wasm compiled only through `WebAssembly.instantiateStreaming` and friends.
 pub const CSP: &str = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'";
 
-/// Chromium opens several connections at once; a few workers keep one slow file from stalling others.
-const WORKERS: usize = 4;
-
 /// A server answering on background threads.
+///
+/// Written on std rather than tiny_http: tiny_http 0.12's task pool can leave a new
+/// connection's task queued behind long-lived keep-alive connections, and Chromium's
+/// first page load then hung for over 90 s with requests unread in the socket (seen here
+/// with `ss`). Here every connection gets its own thread and carries one request
+/// (`Connection: close`), which costs nothing on localhost.
 pub struct Running {
     addr: SocketAddr,
-    server: Arc<Server>,
-    workers: Vec<JoinHandle<()>>,
+    stopping: Arc<AtomicBool>,
+    acceptor: JoinHandle<()>,
 }
 
 impl Running {
@@ -33,17 +37,14 @@ impl Running {
 
     /// Blocks for as long as the server runs (until the process is interrupted).
     pub fn wait(self) {
-        for worker in self.workers {
-            let _ = worker.join();
-        }
+        let _ = self.acceptor.join();
     }
 
-    /// Stops the workers and waits for them.
+    /// Stops accepting and waits for the acceptor to finish.
     pub fn stop(self) {
-        // Each unblock releases exactly one worker from `recv`.
-        for _ in &self.workers {
-            self.server.unblock();
-        }
+        self.stopping.store(true, Ordering::SeqCst);
+        // `accept` only returns on a connection: make one so it sees the flag.
+        let _ = TcpStream::connect(self.addr);
         self.wait();
     }
 }
@@ -64,60 +65,110 @@ pub fn start_with_headers(
     let root = root
         .canonicalize()
         .with_context(|| format!("{} does not exist", root.display()))?;
-    let server = Server::http(addr).map_err(|e| anyhow!("cannot listen on {addr}: {e}"))?;
-    let addr = server
-        .server_addr()
-        .to_ip()
-        .context("server is not on an IP socket")?;
-    let server = Arc::new(server);
+    let listener = TcpListener::bind(addr).with_context(|| format!("cannot listen on {addr}"))?;
+    let addr = listener.local_addr().context("reading the bound address")?;
     let root = Arc::new(root);
-    let workers = (0..WORKERS)
-        .map(|_| {
-            let server = Arc::clone(&server);
+    let stopping = Arc::new(AtomicBool::new(false));
+    let flag = Arc::clone(&stopping);
+    let acceptor = thread::spawn(move || {
+        for stream in listener.incoming() {
+            if flag.load(Ordering::SeqCst) {
+                break;
+            }
+            let Ok(stream) = stream else { continue };
             let root = Arc::clone(&root);
             thread::spawn(move || {
-                while let Ok(request) = server.recv() {
-                    handle(&root, request, log, extra);
-                }
-            })
-        })
-        .collect();
+                // A client that hangs up or stalls is not our error.
+                let _ = handle(&root, stream, log, extra);
+            });
+        }
+    });
     Ok(Running {
         addr,
-        server,
-        workers,
+        stopping,
+        acceptor,
     })
 }
 
-fn handle(root: &Path, request: Request, log: bool, extra: &[(&str, &str)]) {
-    let (status, response) = match request.method() {
-        Method::Get | Method::Head => respond(root, request.url()),
-        _ => plain(405, "405 Method Not Allowed\n"),
+/// Reads one request from `stream`, answers it and closes the connection.
+fn handle(root: &Path, stream: TcpStream, log: bool, extra: &[(&str, &str)]) -> io::Result<()> {
+    stream.set_read_timeout(Some(Duration::from_secs(10)))?;
+    let mut reader = BufReader::new(stream.try_clone()?);
+    let mut request_line = String::new();
+    reader.read_line(&mut request_line)?;
+    // The headers are not needed; read past them so the client sees a clean close.
+    let mut line = String::new();
+    while reader.read_line(&mut line)? > 2 {
+        line.clear();
+    }
+    let mut parts = request_line.split_whitespace();
+    let (method, url) = (parts.next().unwrap_or(""), parts.next().unwrap_or(""));
+    let reply = match method {
+        "GET" | "HEAD" => respond(root, url),
+        _ => Reply::plain(405, "405 Method Not Allowed\n"),
     };
     if log {
-        println!("{} {} -> {status}", request.method(), request.url());
+        println!("{method} {url} -> {}", reply.status);
     }
-    let mut response = response
-        .with_header(header("Content-Security-Policy", CSP))
-        .with_header(header("X-Content-Type-Options", "nosniff"))
+    let mut head = format!(
+        "HTTP/1.1 {} {}\r\nContent-Type: {}\r\nContent-Length: {}\r\n",
+        reply.status,
+        reason(reply.status),
+        reply.content_type,
+        reply.body.len()
+    );
+    let mut headers: Vec<(&str, &str)> = vec![
+        ("Content-Security-Policy", CSP),
+        ("X-Content-Type-Options", "nosniff"),
         // Always revalidate, so a rebuilt dist/ is what the next reload sees.
-        .with_header(header("Cache-Control", "no-cache"));
-    for (name, value) in extra {
-        response.add_header(header(name, value));
+        ("Cache-Control", "no-cache"),
+        ("Connection", "close"),
+    ];
+    if let Some(location) = &reply.location {
+        headers.push(("Location", location));
     }
-    // A client that hung up is not our error.
-    let _ = request.respond(response);
+    headers.extend_from_slice(extra);
+    for (name, value) in headers {
+        head.push_str(&format!("{name}: {value}\r\n"));
+    }
+    head.push_str("\r\n");
+    let mut out = io::BufWriter::new(stream);
+    out.write_all(head.as_bytes())?;
+    if method != "HEAD" {
+        out.write_all(&reply.body)?;
+    }
+    out.flush()
 }
 
-fn header(name: &str, value: &str) -> Header {
-    Header::from_bytes(name, value).expect("static header is valid")
+fn reason(status: u16) -> &'static str {
+    match status {
+        200 => "OK",
+        301 => "Moved Permanently",
+        400 => "Bad Request",
+        403 => "Forbidden",
+        404 => "Not Found",
+        405 => "Method Not Allowed",
+        _ => "",
+    }
 }
 
-fn plain(status: u16, body: &str) -> (u16, ResponseBox) {
-    let response = Response::from_string(body)
-        .with_status_code(status)
-        .with_header(header("Content-Type", "text/plain; charset=utf-8"));
-    (status, response.boxed())
+/// A response: status, body and the headers that vary by request.
+struct Reply {
+    status: u16,
+    content_type: &'static str,
+    body: Vec<u8>,
+    location: Option<String>,
+}
+
+impl Reply {
+    fn plain(status: u16, body: &str) -> Reply {
+        Reply {
+            status,
+            content_type: "text/plain; charset=utf-8",
+            body: body.as_bytes().to_vec(),
+            location: None,
+        }
+    }
 }
 
 /// What a request path maps to.
@@ -131,27 +182,25 @@ enum Resolved {
     BadRequest,
 }
 
-fn respond(root: &Path, url: &str) -> (u16, ResponseBox) {
+fn respond(root: &Path, url: &str) -> Reply {
     match resolve(root, url) {
-        Resolved::File(path) => match File::open(&path) {
-            Ok(file) => {
-                let response = Response::from_file(file)
-                    .with_header(header("Content-Type", content_type(&path)));
-                (200, response.boxed())
-            }
-            Err(e) if e.kind() == io::ErrorKind::NotFound => plain(404, "404 Not Found\n"),
-            Err(_) => plain(403, "403 Forbidden\n"),
+        Resolved::File(path) => match fs::read(&path) {
+            Ok(body) => Reply {
+                status: 200,
+                content_type: content_type(&path),
+                body,
+                location: None,
+            },
+            Err(e) if e.kind() == io::ErrorKind::NotFound => Reply::plain(404, "404 Not Found\n"),
+            Err(_) => Reply::plain(403, "403 Forbidden\n"),
         },
-        Resolved::Redirect(location) => {
-            let (status, response) = plain(301, "301 Moved Permanently\n");
-            (
-                status,
-                response.with_header(header("Location", &location)).boxed(),
-            )
-        }
-        Resolved::NotFound => plain(404, "404 Not Found\n"),
-        Resolved::Forbidden => plain(403, "403 Forbidden\n"),
-        Resolved::BadRequest => plain(400, "400 Bad Request\n"),
+        Resolved::Redirect(location) => Reply {
+            location: Some(location),
+            ..Reply::plain(301, "301 Moved Permanently\n")
+        },
+        Resolved::NotFound => Reply::plain(404, "404 Not Found\n"),
+        Resolved::Forbidden => Reply::plain(403, "403 Forbidden\n"),
+        Resolved::BadRequest => Reply::plain(400, "400 Bad Request\n"),
     }
 }
 
