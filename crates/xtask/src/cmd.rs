@@ -59,9 +59,11 @@ pub fn probe(cmd: &mut Command) -> Option<String> {
 
 /// Writes the machine's dirty page cache to disk before a browser starts.
 ///
-/// Measured here: with ~2.4 GB of unwritten build output (a fresh clone's `target/`),
-/// headless Chromium's first page load stalled for over 90 s, while `sync` itself took
-/// under a second and the same load then took 2 s. Best effort: without `sync`, go on.
+/// Added while chasing a first page load that hung for over 90 s after a fresh clone's
+/// build: 3 GB written with `dd` reproduced it and `sync` (under a second) seemed to cure
+/// it. The cause turned out to be tiny_http's task pool (see `serve.rs`, now on std), so
+/// this is belt and braces: cheap, and it keeps build write-back out of browser timings.
+/// Best effort: without `sync`, go on.
 pub fn flush_disk_writes() {
     let _ = Command::new("sync").status();
 }
