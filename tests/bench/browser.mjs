@@ -6,7 +6,7 @@
 //             port (port.mjs) in one page, interleaved, best/median; outputs compared.
 //   slider    the real page: 100 `input` events on #m2, each until the plots are redrawn.
 //   firstFrame the real page, fresh context each load: navigation start to the first scene.
-import { chromium } from 'playwright-core';
+import { launch } from '../e2e/support/chromium.mjs';
 
 const BASE = process.argv[2];
 if (!BASE) {
@@ -16,15 +16,6 @@ if (!BASE) {
 const RUNS = Number(process.env.BENCH_RUNS ?? 200);
 const SLIDER_EVENTS = 100;
 const LOADS = Number(process.env.BENCH_LOADS ?? 10);
-
-const ARGS = [
-  '--no-sandbox',
-  '--disable-gpu',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--no-first-run',
-];
 
 function log(message) {
   // stdout carries the JSON; progress goes to stderr.
@@ -149,11 +140,7 @@ async function firstFrame(browser) {
   return { loads: times.length, ms: stats(times), requested: [...new Set(requested)] };
 }
 
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-  headless: true,
-  args: ARGS,
-});
+const browser = await launch();
 try {
   const out = {
     chromium: browser.version(),

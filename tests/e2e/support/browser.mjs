@@ -1,7 +1,7 @@
 // Shared by the e2e tests: one way to start Debian's Chromium and open a page
 // of the site, so every test sees the same flags and collects the same errors.
 import { before, after } from 'node:test';
-import { chromium } from 'playwright-core';
+import { launch } from './chromium.mjs';
 
 /** Where `cargo xtask test` serves dist/; set by it, or by hand for a server you started. */
 export const BASE_URL = (() => {
@@ -15,24 +15,7 @@ export const BASE_URL = (() => {
   return url;
 })();
 
-// As root, without a display, on a network that refuses Google's hosts.
-const ARGS = [
-  '--no-sandbox',
-  '--disable-gpu',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--no-first-run',
-];
-
-/** Starts headless Chromium (Debian's, never a downloaded build). */
-export async function launch() {
-  return chromium.launch({
-    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-    headless: true,
-    args: ARGS,
-  });
-}
+export { launch };
 
 // Chromium asks for /favicon.ico by itself, and logs its 404; the site need not have one.
 function isFavicon(url) {
