@@ -1,6 +1,6 @@
 //! The JS config object → [`Config`], with errors that name the field.
 
-use cart_pendulum::{limits, Config, ConfigError, FieldRange, Integrator, Waveform};
+use cart_pendulum::{field, Config, ConfigError, FieldKind, FieldRange, FIELDS};
 use wasm_bindgen::{JsCast, JsValue};
 
 /// A JS `Error` carrying `message`, with a `field` property naming the field at fault so the
@@ -20,27 +20,6 @@ pub(crate) fn field_error(field: &str, message: &str) -> JsValue {
 pub(crate) fn config_error(error: ConfigError) -> JsValue {
     field_error(error.field(), &crate::text::error_message(&error))
 }
-
-/// The config fields the constructor accepts, in the order the page lays them out.
-pub(crate) const FIELDS: [&str; 17] = [
-    "m1",
-    "m2",
-    "l",
-    "g",
-    "b_cart",
-    "b_pivot",
-    "amplitude",
-    "frequency",
-    "phase",
-    "waveform",
-    "x0",
-    "theta0",
-    "xdot0",
-    "thetadot0",
-    "dt",
-    "duration",
-    "integrator",
-];
 
 /// `undefined` and `null` both mean "use the default", as JS callers expect.
 fn is_unset(value: &JsValue) -> bool {
@@ -62,26 +41,10 @@ pub(crate) fn number(range: &FieldRange, value: &JsValue, default: f64) -> Resul
     }
 }
 
-/// A field spelled by name (`waveform`, `integrator`): the default when unset.
-fn named<T: core::str::FromStr<Err = ConfigError>>(
-    value: &JsValue,
-    default: T,
-    unknown: ConfigError,
-) -> Result<T, JsValue> {
-    if is_unset(value) {
-        return Ok(default);
-    }
-    value
-        .as_string()
-        .ok_or(unknown)
-        .and_then(|name| name.parse())
-        .map_err(config_error)
-}
-
 /// Parses the constructor's argument: a plain object, `undefined` or `null`.
 ///
-/// Read field by field through `Reflect` rather than serde: serde-wasm-bindgen's error
-/// paths link Rust's float formatting, which alone cost more than the 48 KiB budget allowed.
+/// Read field by field through `Reflect`, driven by the field table, rather than by
+/// serde's `Deserialize`: see ARCHITECTURE.md for what that path measured.
 pub(crate) fn parse_config(value: &JsValue) -> Result<Config, JsValue> {
     let defaults = Config::default();
     if is_unset(value) {
@@ -99,11 +62,16 @@ pub(crate) fn parse_config(value: &JsValue) -> Result<Config, JsValue> {
     // A misspelt field would otherwise fall back to its default without a word.
     for key in js_sys::Object::keys(object) {
         let key = key.as_string().unwrap_or_default();
-        if !FIELDS.contains(&key.as_str()) {
+        if field(&key).is_none() {
             let mut message = String::from("unknown field `");
             message.push_str(&key);
             message.push_str("`, expected one of ");
-            message.push_str(&FIELDS.join(", "));
+            for (i, f) in FIELDS.iter().enumerate() {
+                if i > 0 {
+                    message.push_str(", ");
+                }
+                message.push_str(f.name);
+            }
             return Err(field_error(&key, &message));
         }
     }
@@ -113,33 +81,25 @@ pub(crate) fn parse_config(value: &JsValue) -> Result<Config, JsValue> {
     resolve(get, &defaults)
 }
 
-/// Checks each raw field in the order the page lays them out, then the whole config.
+/// Checks each raw field in table order (the order the page lays them out), then the
+/// whole config.
 fn resolve(get: impl Fn(&str) -> JsValue, defaults: &Config) -> Result<Config, JsValue> {
     let mut config = *defaults;
-    let p = &mut config.params;
-    p.m1 = number(&limits::M1, &get("m1"), p.m1)?;
-    p.m2 = number(&limits::M2, &get("m2"), p.m2)?;
-    p.l = number(&limits::L, &get("l"), p.l)?;
-    p.g = number(&limits::G, &get("g"), p.g)?;
-    p.b_cart = number(&limits::B_CART, &get("b_cart"), p.b_cart)?;
-    p.b_pivot = number(&limits::B_PIVOT, &get("b_pivot"), p.b_pivot)?;
-    let f = &mut config.forcing;
-    f.amplitude = number(&limits::AMPLITUDE, &get("amplitude"), f.amplitude)?;
-    f.frequency = number(&limits::FREQUENCY, &get("frequency"), f.frequency)?;
-    f.phase = number(&limits::PHASE, &get("phase"), f.phase)?;
-    f.waveform = named::<Waveform>(&get("waveform"), f.waveform, ConfigError::UnknownWaveform)?;
-    let s = &mut config.initial;
-    s.q.x = number(&limits::X0, &get("x0"), s.q.x)?;
-    s.q.y = number(&limits::THETA0, &get("theta0"), s.q.y)?;
-    s.qdot.x = number(&limits::XDOT0, &get("xdot0"), s.qdot.x)?;
-    s.qdot.y = number(&limits::THETADOT0, &get("thetadot0"), s.qdot.y)?;
-    config.dt = number(&limits::DT, &get("dt"), config.dt)?;
-    config.duration = number(&limits::DURATION, &get("duration"), config.duration)?;
-    config.integrator = named::<Integrator>(
-        &get("integrator"),
-        config.integrator,
-        ConfigError::UnknownIntegrator,
-    )?;
+    for f in FIELDS {
+        let value = get(f.name);
+        match &f.kind {
+            FieldKind::Number(n) => {
+                let v = number(&n.range, &value, (n.get)(&config))?;
+                (n.set)(&mut config, v);
+            }
+            FieldKind::Choice(c) if !is_unset(&value) => {
+                // A non-string is no valid name either: `set` refuses "" with the field's message.
+                let name = value.as_string().unwrap_or_default();
+                (c.set)(&mut config, &name).map_err(config_error)?;
+            }
+            FieldKind::Choice(_) => {}
+        }
+    }
     // Catches what no single field shows: too many samples for duration / dt.
     config.validate().map_err(config_error)?;
     Ok(config)

@@ -85,7 +85,7 @@ mod scene;
 mod simulator;
 mod text;
 
-pub use output::{default_config, integrators, limits, presets};
+pub use output::{default_config, fields, integrators, limits, presets};
 pub use scene::{Scene, SceneGeometry};
 pub use simulator::{Simulator, DYNAMICS_LEN, ENERGY_ROW};
 

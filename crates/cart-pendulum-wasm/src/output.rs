@@ -1,136 +1,201 @@
-//! Plain JS objects the page builds its controls from: presets, integrators, limits.
+//! Plain JS values the page builds itself from — the field table, presets, integrators,
+//! limits, configs — serialised through serde and `serde-wasm-bindgen`.
 
-use cart_pendulum::{experiment, limits as core_limits, Config, FieldRange, Integrator};
+use cart_pendulum::{experiment, field, Choice, Config, Field, FieldKind, FieldRange, FIELDS};
+use serde::ser::{Serialize, SerializeStruct, Serializer};
 use wasm_bindgen::prelude::*;
 
-/// A plain JS object built field by field; `Reflect::set` on a fresh plain object cannot
-/// fail, so its result is ignored.
-///
-/// Built by hand rather than through serde's `Serialize`: that path pulled in
-/// serde-wasm-bindgen's interned-key hash map and cost about 3 KB of the 48 KiB budget.
-pub(crate) struct Js(js_sys::Object);
+/// `value` as a JS value: structs become plain objects, `None` becomes `null`.
+fn to_js(value: &impl Serialize) -> JsValue {
+    let serializer = serde_wasm_bindgen::Serializer::new().serialize_missing_as_null(true);
+    // Every value here is strings, numbers, options and structs, which cannot fail to convert.
+    value.serialize(&serializer).unwrap_or(JsValue::UNDEFINED)
+}
 
-impl Js {
-    pub(crate) fn new() -> Self {
-        Js(js_sys::Object::new())
-    }
+/// A config as JS sees it: one key per row of the field table, as the constructor takes it.
+struct ConfigView<'a>(&'a Config);
 
-    pub(crate) fn set(self, key: &str, value: impl Into<JsValue>) -> Self {
-        let _ = js_sys::Reflect::set(&self.0, &JsValue::from_str(key), &value.into());
-        self
-    }
-
-    pub(crate) fn done(self) -> JsValue {
-        self.0.into()
+impl Serialize for ConfigView<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut out = s.serialize_struct("Config", FIELDS.len())?;
+        for f in FIELDS {
+            match &f.kind {
+                FieldKind::Number(n) => out.serialize_field(f.name, &(n.get)(self.0))?,
+                FieldKind::Choice(c) => out.serialize_field(f.name, (c.get)(self.0))?,
+            }
+        }
+        out.end()
     }
 }
 
-/// A config object as JS sees it: the same field names [`crate::Simulator::new`] accepts.
-pub(crate) fn config_to_js(c: &Config) -> JsValue {
-    Js::new()
-        .set("m1", c.params.m1)
-        .set("m2", c.params.m2)
-        .set("l", c.params.l)
-        .set("g", c.params.g)
-        .set("b_cart", c.params.b_cart)
-        .set("b_pivot", c.params.b_pivot)
-        .set("amplitude", c.forcing.amplitude)
-        .set("frequency", c.forcing.frequency)
-        .set("phase", c.forcing.phase)
-        .set("waveform", c.forcing.waveform.name())
-        .set("x0", c.initial.q.x)
-        .set("theta0", c.initial.q.y)
-        .set("xdot0", c.initial.qdot.x)
-        .set("thetadot0", c.initial.qdot.y)
-        .set("dt", c.dt)
-        .set("duration", c.duration)
-        .set("integrator", c.integrator.name())
-        .done()
+/// The config object for `config`.
+pub(crate) fn config_to_js(config: &Config) -> JsValue {
+    to_js(&ConfigView(config))
+}
+
+/// `{ field, meaning, unit, min, max, minExclusive, text }` of one numeric field.
+struct RangeView<'a>(&'a FieldRange);
+
+impl Serialize for RangeView<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let r = self.0;
+        let mut out = s.serialize_struct("Range", 7)?;
+        out.serialize_field("field", r.field)?;
+        out.serialize_field("meaning", r.meaning)?;
+        out.serialize_field("unit", r.unit)?;
+        out.serialize_field("min", &r.min)?;
+        out.serialize_field("max", &r.max)?;
+        out.serialize_field("minExclusive", &r.min_exclusive)?;
+        out.serialize_field("text", &crate::text::range_text(r))?;
+        out.end()
+    }
+}
+
+/// `{ name, label }` of one allowed value.
+struct ChoiceView<'a>(&'a Choice);
+
+impl Serialize for ChoiceView<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut out = s.serialize_struct("Choice", 2)?;
+        out.serialize_field("name", self.0.name)?;
+        out.serialize_field("label", self.0.label)?;
+        out.end()
+    }
+}
+
+/// One row of the field table, in the shape documented on [`fields`].
+struct FieldView<'a>(&'a Field);
+
+impl Serialize for FieldView<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let f = self.0;
+        let mut out = s.serialize_struct("Field", 14)?;
+        out.serialize_field("name", f.name)?;
+        out.serialize_field("symbol", f.symbol)?;
+        out.serialize_field("label", f.label)?;
+        out.serialize_field("meaning", f.meaning)?;
+        out.serialize_field("group", f.group.name())?;
+        out.serialize_field("unit", f.unit)?;
+        match &f.kind {
+            FieldKind::Number(n) => {
+                out.serialize_field("kind", "number")?;
+                out.serialize_field("default", &n.default)?;
+                out.serialize_field("min", &n.range.min)?;
+                out.serialize_field("max", &n.range.max)?;
+                out.serialize_field("minExclusive", &n.range.min_exclusive)?;
+                out.serialize_field("text", &crate::text::range_text(&n.range))?;
+                out.serialize_field("display", &Display(n.display.unit, n.display.scale))?;
+                out.serialize_field("slider", &n.slider.map(|s| Step(s.min, s.max, s.step)))?;
+            }
+            FieldKind::Choice(c) => {
+                out.serialize_field("kind", "choice")?;
+                out.serialize_field("default", c.default)?;
+                let choices: Vec<ChoiceView> = c.choices.iter().map(ChoiceView).collect();
+                out.serialize_field("choices", &choices)?;
+            }
+        }
+        out.end()
+    }
+}
+
+/// `{ unit, scale }`.
+struct Display(&'static str, f64);
+
+impl Serialize for Display {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut out = s.serialize_struct("Display", 2)?;
+        out.serialize_field("unit", self.0)?;
+        out.serialize_field("scale", &self.1)?;
+        out.end()
+    }
+}
+
+/// `{ min, max, step }`.
+struct Step(f64, f64, f64);
+
+impl Serialize for Step {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut out = s.serialize_struct("Slider", 3)?;
+        out.serialize_field("min", &self.0)?;
+        out.serialize_field("max", &self.1)?;
+        out.serialize_field("step", &self.2)?;
+        out.end()
+    }
+}
+
+/// The field table, in order: one object per config field,
+/// `{ name, symbol, label, meaning, group, unit, kind, default, … }` where a `"number"`
+/// field adds `min, max, minExclusive, text` (its allowed range), `display: { unit, scale }`
+/// (the page shows SI value × scale in that unit) and `slider: { min, max, step } | null`
+/// (in display units; null for typed-only fields), and a `"choice"` field adds
+/// `choices: [{ name, label }]`. `group` is `system`, `forcing`, `initial` or `simulation`.
+#[wasm_bindgen]
+pub fn fields() -> JsValue {
+    let rows: Vec<FieldView> = FIELDS.iter().map(FieldView).collect();
+    to_js(&rows)
+}
+
+/// `{ number, figure, label, lesson, config }` of one experiment.
+#[derive(serde::Serialize)]
+struct PresetView<'a> {
+    number: u8,
+    figure: u8,
+    label: &'a str,
+    lesson: &'a str,
+    config: ConfigView<'a>,
 }
 
 /// The report's four experiments: `[{ number, figure, label, lesson, config }]`, each
 /// config under the report's own integrator (`"seed-euler"`) at Δt = 1 ms for 20 s.
 #[wasm_bindgen]
 pub fn presets() -> JsValue {
-    cart_pendulum::EXPERIMENT_NUMBERS
+    let experiments: Vec<_> = cart_pendulum::EXPERIMENT_NUMBERS
         .iter()
         .filter_map(|&n| experiment(n))
-        .map(|e| {
-            Js::new()
-                .set("number", e.number)
-                .set("figure", e.figure)
-                .set("label", e.label)
-                .set("lesson", e.lesson)
-                .set("config", config_to_js(&e.config))
-                .done()
+        .collect();
+    let views: Vec<PresetView> = experiments
+        .iter()
+        .map(|e| PresetView {
+            number: e.number,
+            figure: e.figure,
+            label: e.label,
+            lesson: e.lesson,
+            config: ConfigView(&e.config),
         })
-        .collect::<js_sys::Array>()
-        .into()
-}
-
-/// The label the page's integrator menu shows for each method.
-fn integrator_label(integrator: Integrator) -> &'static str {
-    match integrator {
-        Integrator::SeedEuler => "Report's Euler (faithful)",
-        Integrator::SemiImplicitEuler => "Semi-implicit Euler",
-        Integrator::Rk4 => "RK4",
-        Integrator::Dopri5 => "Adaptive Dormand–Prince",
-    }
+        .collect();
+    to_js(&views)
 }
 
 /// Every integrator in menu order: `[{ name, label }]`, `name` as the config spells it.
 #[wasm_bindgen]
 pub fn integrators() -> JsValue {
-    Integrator::ALL
-        .iter()
-        .map(|&i| {
-            Js::new()
-                .set("name", i.name())
-                .set("label", integrator_label(i))
-                .done()
-        })
-        .collect::<js_sys::Array>()
-        .into()
+    let choices = field("integrator")
+        .and_then(Field::choice)
+        .map_or(&[][..], |c| c.choices);
+    let views: Vec<ChoiceView> = choices.iter().map(ChoiceView).collect();
+    to_js(&views)
 }
 
 /// The numeric fields' ranges, keyed by field name:
 /// `{ m1: { field, meaning, unit, min, max, minExclusive, text: "0 < m1 ≤ 1000 kg" }, … }`.
 #[wasm_bindgen]
 pub fn limits() -> JsValue {
-    const ALL: [FieldRange; 15] = [
-        core_limits::M1,
-        core_limits::M2,
-        core_limits::L,
-        core_limits::G,
-        core_limits::B_CART,
-        core_limits::B_PIVOT,
-        core_limits::AMPLITUDE,
-        core_limits::FREQUENCY,
-        core_limits::PHASE,
-        core_limits::X0,
-        core_limits::THETA0,
-        core_limits::XDOT0,
-        core_limits::THETADOT0,
-        core_limits::DT,
-        core_limits::DURATION,
-    ];
-    ALL.iter()
-        .fold(Js::new(), |object, range| {
-            let limit = Js::new()
-                .set("field", range.field)
-                .set("meaning", range.meaning)
-                .set("unit", range.unit)
-                .set("min", range.min)
-                .set("max", range.max)
-                .set("minExclusive", range.min_exclusive)
-                .set("text", crate::text::range_text(range))
-                .done();
-            object.set(range.field, limit)
-        })
-        .done()
+    struct Limits;
+    impl Serialize for Limits {
+        fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+            let mut out = s.serialize_struct("Limits", FIELDS.len())?;
+            for f in FIELDS {
+                if let Some(n) = f.number() {
+                    out.serialize_field(f.name, &RangeView(&n.range))?;
+                }
+            }
+            out.end()
+        }
+    }
+    to_js(&Limits)
 }
 
-/// The report's defaults (experiment 2 under RK4, Δt = 1 ms, 20 s) as a config object.
+/// The report's defaults (experiment 2 under RK4), every field filled in.
 #[wasm_bindgen(js_name = defaultConfig)]
 pub fn default_config() -> JsValue {
     config_to_js(&Config::default())

@@ -153,7 +153,7 @@ fn dynamics_at_is_equation_25_at_the_sample_with_a_zero_residual() {
         let qdd = model.acceleration(&s, f);
         assert_eq!(&d[0..4], &[m.x_axis.x, m.y_axis.x, m.x_axis.y, m.y_axis.y]);
         assert_eq!(&d[4..8], &[c.x_axis.x, c.y_axis.x, c.x_axis.y, c.y_axis.y]);
-        assert_eq!(&d[8..10], &model.gravity_vector(s.q.y).to_array());
+        assert_eq!(&d[8..10], &model.gravity_vector(s.q).to_array());
         assert_eq!(&d[10..12], &qdd.to_array());
         let tau = DVec2::new(f - 0.3 * s.qdot.x, 0.0);
         assert_eq!(&d[12..14], &tau.to_array());

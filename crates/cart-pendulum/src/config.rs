@@ -21,85 +21,6 @@ const ENERGY_CHECK_EVERY: usize = 64;
 /// the factor changes only how soon it is caught, while an accurate run never comes near.
 const ENERGY_MARGIN: f64 = 10.0;
 
-/// The allowed range of every numeric input, shared by the core, the CLI, the JS API and
-/// the page.
-pub mod limits {
-    use crate::error::FieldRange;
-
-    const fn range(
-        field: &'static str,
-        meaning: &'static str,
-        unit: &'static str,
-        min: f64,
-        min_exclusive: bool,
-        max: f64,
-    ) -> FieldRange {
-        FieldRange {
-            field,
-            meaning,
-            unit,
-            min,
-            min_exclusive,
-            max,
-        }
-    }
-
-    /// Cart mass: 0 < m1 ≤ 1000 kg.
-    pub const M1: FieldRange = range("m1", "cart mass", "kg", 0.0, true, 1000.0);
-    /// Bob mass: 0 < m2 ≤ 1000 kg.
-    pub const M2: FieldRange = range("m2", "pendulum mass", "kg", 0.0, true, 1000.0);
-    /// Rod length: 0 < l ≤ 100 m.
-    pub const L: FieldRange = range("l", "rod length", "m", 0.0, true, 100.0);
-    /// Gravity: 0 ≤ g ≤ 100 m/s².
-    pub const G: FieldRange = range("g", "gravity", "m/s²", 0.0, false, 100.0);
-    /// Cart damping: 0 ≤ b_cart ≤ 1000 N·s/m.
-    pub const B_CART: FieldRange = range("b_cart", "cart damping", "N·s/m", 0.0, false, 1000.0);
-    /// Hinge damping: 0 ≤ b_pivot ≤ 1000 N·m·s/rad.
-    pub const B_PIVOT: FieldRange =
-        range("b_pivot", "pivot damping", "N·m·s/rad", 0.0, false, 1000.0);
-    /// Force amplitude: 0 ≤ A ≤ 1000 N.
-    pub const AMPLITUDE: FieldRange =
-        range("amplitude", "force amplitude", "N", 0.0, false, 1000.0);
-    /// Force frequency: 0 ≤ ν ≤ 100 Hz.
-    pub const FREQUENCY: FieldRange =
-        range("frequency", "force frequency", "Hz", 0.0, false, 100.0);
-    /// Force phase: −2π ≤ φ ≤ 2π rad.
-    pub const PHASE: FieldRange = range(
-        "phase",
-        "force phase",
-        "rad",
-        -core::f64::consts::TAU,
-        false,
-        core::f64::consts::TAU,
-    );
-    /// Initial cart position: −100 ≤ x0 ≤ 100 m.
-    pub const X0: FieldRange = range("x0", "initial position", "m", -100.0, false, 100.0);
-    /// Initial angle: −2π ≤ θ0 ≤ 2π rad.
-    pub const THETA0: FieldRange = range(
-        "theta0",
-        "initial angle",
-        "rad",
-        -core::f64::consts::TAU,
-        false,
-        core::f64::consts::TAU,
-    );
-    /// Initial cart velocity: −100 ≤ ẋ0 ≤ 100 m/s.
-    pub const XDOT0: FieldRange = range("xdot0", "initial velocity", "m/s", -100.0, false, 100.0);
-    /// Initial angular velocity: −100 ≤ θ̇0 ≤ 100 rad/s.
-    pub const THETADOT0: FieldRange = range(
-        "thetadot0",
-        "initial angular velocity",
-        "rad/s",
-        -100.0,
-        false,
-        100.0,
-    );
-    /// Time step: 1e-5 ≤ Δt ≤ 0.1 s.
-    pub const DT: FieldRange = range("dt", "time step", "s", 1e-5, false, 0.1);
-    /// Run length: 0 < duration ≤ 600 s.
-    pub const DURATION: FieldRange = range("duration", "run length", "s", 0.0, true, 600.0);
-}
-
 /// Everything one run needs. `Default` is the report's experiment 2 under RK4.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Config {
@@ -118,29 +39,35 @@ pub struct Config {
 }
 
 impl Default for Config {
+    /// Every field at its default in [`crate::FIELDS`]: the report's experiment 2 under RK4.
     fn default() -> Self {
-        Config {
-            params: Parameters::default(),
-            forcing: Forcing::default(),
-            initial: State::default(),
-            integrator: Integrator::Rk4,
-            dt: 1e-3,
-            duration: 20.0,
-        }
+        crate::fields::default_config()
     }
 }
 
 impl Config {
-    /// Checks every field; the first bad one is reported with its allowed range.
+    /// Every number 0, sin forcing, RK4: the blank the table's defaults are written on.
+    pub(crate) const ZEROED: Config = Config {
+        params: Parameters {
+            m1: 0.0,
+            m2: 0.0,
+            l: 0.0,
+            g: 0.0,
+            b_cart: 0.0,
+            b_pivot: 0.0,
+            k_spring: 0.0,
+        },
+        forcing: Forcing::ZERO,
+        initial: State::new(0.0, 0.0, 0.0, 0.0),
+        integrator: Integrator::Rk4,
+        dt: 0.0,
+        duration: 0.0,
+    };
+
+    /// Checks every field in [`crate::FIELDS`] order; the first bad one is reported with
+    /// its allowed range.
     pub fn validate(&self) -> Result<(), ConfigError> {
-        self.params.validate()?;
-        self.forcing.validate()?;
-        limits::X0.check(self.initial.q.x)?;
-        limits::THETA0.check(self.initial.q.y)?;
-        limits::XDOT0.check(self.initial.qdot.x)?;
-        limits::THETADOT0.check(self.initial.qdot.y)?;
-        limits::DT.check(self.dt)?;
-        limits::DURATION.check(self.duration)?;
+        crate::fields::validate_group(self, None)?;
         let samples = libm::round(self.duration / self.dt) + 1.0;
         if samples > MAX_SAMPLES as f64 {
             return Err(ConfigError::TooManySamples { samples });
@@ -254,20 +181,10 @@ impl Trajectory {
         }
     }
 
-    /// The validated model the run uses.
-    pub fn model(&self) -> &CartPendulum {
-        &self.model
-    }
-
     /// When the run stopped early: the time (s) of the first sample that was not finite or
     /// out of bounds. `None` while the run is healthy.
     pub fn diverged_at(&self) -> Option<f64> {
         self.diverged_at
-    }
-
-    /// Total samples of a complete run: `steps + 1`.
-    pub fn len_full(&self) -> usize {
-        self.steps + 1
     }
 }
 

@@ -1,7 +1,6 @@
 //! The configuration-space model `τ = M(q) q̈ + C(q) (q̇ ⊙ q̇) + G(q)` (report eq. 25).
 
 use crate::error::ConfigError;
-use crate::limits;
 use crate::state::State;
 use glam::{DMat2, DVec2};
 
@@ -20,31 +19,26 @@ pub struct Parameters {
     pub b_cart: f64,
     /// Viscous damping at the hinge, `b_pivot` (N·m·s/rad); 0 in the report.
     pub b_pivot: f64,
+    /// Stiffness of a linear spring from a wall to the cart, `k_spring` (N/m), pulling the
+    /// cart towards `x = 0` with `−k_spring x`; 0 (no spring) in the report.
+    pub k_spring: f64,
 }
 
 impl Default for Parameters {
+    /// The table's defaults ([`crate::FIELDS`]): the report's values.
     fn default() -> Self {
-        Parameters {
-            m1: 1.0,
-            m2: 0.3,
-            l: 0.5,
-            g: 9.81,
-            b_cart: 0.0,
-            b_pivot: 0.0,
-        }
+        crate::Config::default().params
     }
 }
 
 impl Parameters {
-    /// Checks every field against [`limits`]; the first bad one is reported.
+    /// Checks every system field of [`crate::FIELDS`]; the first bad one is reported.
     pub fn validate(&self) -> Result<(), ConfigError> {
-        limits::M1.check(self.m1)?;
-        limits::M2.check(self.m2)?;
-        limits::L.check(self.l)?;
-        limits::G.check(self.g)?;
-        limits::B_CART.check(self.b_cart)?;
-        limits::B_PIVOT.check(self.b_pivot)?;
-        Ok(())
+        let config = crate::Config {
+            params: *self,
+            ..crate::Config::default()
+        };
+        crate::fields::validate_group(&config, Some(crate::FieldGroup::System))
     }
 }
 
@@ -96,9 +90,10 @@ impl CartPendulum {
         self.centrifugal_matrix_at(Angle::of(theta_rad))
     }
 
-    /// Gravity vector `G(q) = [0, m2 g l sin θ]`.
-    pub fn gravity_vector(&self, theta_rad: f64) -> DVec2 {
-        self.gravity_vector_at(Angle::of(theta_rad))
+    /// Potential force vector `G(q) = [k_spring x, m2 g l sin θ]`: gravity on the bob, and
+    /// the wall spring on the cart (zero in the report, which has no spring).
+    pub fn gravity_vector(&self, q: DVec2) -> DVec2 {
+        self.gravity_vector_at(q.x, Angle::of(q.y))
     }
 
     /// `det M = m2 l² (m1 + m2 sin² θ)`, positive for every valid model.
@@ -121,9 +116,11 @@ impl CartPendulum {
         DMat2::from_cols(DVec2::ZERO, DVec2::new(-m2 * l * angle.sin, 0.0))
     }
 
-    fn gravity_vector_at(&self, angle: Angle) -> DVec2 {
-        let Parameters { m2, l, g, .. } = self.params;
-        DVec2::new(0.0, m2 * g * l * angle.sin)
+    fn gravity_vector_at(&self, x_m: f64, angle: Angle) -> DVec2 {
+        let Parameters {
+            m2, l, g, k_spring, ..
+        } = self.params;
+        DVec2::new(k_spring * x_m, m2 * g * l * angle.sin)
     }
 
     fn mass_matrix_determinant_at(&self, angle: Angle) -> f64 {
@@ -141,8 +138,9 @@ impl CartPendulum {
     pub fn forward_dynamics(&self, q: DVec2, qdot: DVec2, tau: DVec2) -> DVec2 {
         let angle = Angle::of(q.y);
         let m = self.mass_matrix_at(angle);
-        let rhs =
-            tau - self.centrifugal_matrix_at(angle) * (qdot * qdot) - self.gravity_vector_at(angle);
+        let rhs = tau
+            - self.centrifugal_matrix_at(angle) * (qdot * qdot)
+            - self.gravity_vector_at(q.x, angle);
         // Cramer's rule with the closed-form determinant: forming det from M's entries,
         // (m1 + m2) m2 l² − (m2 l cos θ)², loses digits to cancellation when m2 ≫ m1.
         let det = self.mass_matrix_determinant_at(angle);
@@ -159,7 +157,7 @@ impl CartPendulum {
         let angle = Angle::of(q.y);
         self.mass_matrix_at(angle) * qddot
             + self.centrifugal_matrix_at(angle) * (qdot * qdot)
-            + self.gravity_vector_at(angle)
+            + self.gravity_vector_at(q.x, angle)
     }
 
     /// Accelerations `q̈` under cart force `force_n` (N), damping included.
@@ -173,12 +171,18 @@ impl CartPendulum {
         0.5 * state.qdot.dot(self.mass_matrix(state.q.y) * state.qdot)
     }
 
-    /// Potential energy `U = m2 g l (1 − cos θ)` (J), zero with the bob straight down.
+    /// Potential energy `U = m2 g l (1 − cos θ) + ½ k_spring x²` (J), zero with the bob
+    /// straight down and the spring relaxed.
     pub fn potential_energy(&self, state: &State) -> f64 {
         let Parameters { m2, l, g, .. } = self.params;
         // 1 − cos θ = 2 sin²(θ/2) keeps full relative precision near θ = 0.
         let half = libm::sin(0.5 * state.q.y);
-        m2 * g * l * 2.0 * half * half
+        m2 * g * l * 2.0 * half * half + self.spring_energy(state)
+    }
+
+    /// The wall spring's share of the potential energy, `½ k_spring x²` (J).
+    pub fn spring_energy(&self, state: &State) -> f64 {
+        0.5 * self.params.k_spring * state.q.x * state.q.x
     }
 
     /// Total mechanical energy `E = K + U` (J).

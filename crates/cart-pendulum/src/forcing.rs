@@ -1,7 +1,6 @@
 //! The horizontal force on the cart, `f(t) = A sin(2π ν t + φ)` or its cosine.
 
 use crate::error::ConfigError;
-use crate::limits;
 use core::f64::consts::TAU;
 use core::fmt;
 use core::str::FromStr;
@@ -57,14 +56,9 @@ pub struct Forcing {
 }
 
 impl Default for Forcing {
-    /// The report's experiment 2: `f = 2 sin(π t)`.
+    /// The table's defaults ([`crate::FIELDS`]): the report's experiment 2, `f = 2 sin(π t)`.
     fn default() -> Self {
-        Forcing {
-            amplitude: 2.0,
-            frequency: 0.5,
-            phase: 0.0,
-            waveform: Waveform::Sin,
-        }
+        crate::Config::default().forcing
     }
 }
 
@@ -77,12 +71,13 @@ impl Forcing {
         waveform: Waveform::Sin,
     };
 
-    /// Checks amplitude, frequency and phase against [`limits`].
+    /// Checks every forcing field of [`crate::FIELDS`]; the first bad one is reported.
     pub fn validate(&self) -> Result<(), ConfigError> {
-        limits::AMPLITUDE.check(self.amplitude)?;
-        limits::FREQUENCY.check(self.frequency)?;
-        limits::PHASE.check(self.phase)?;
-        Ok(())
+        let config = crate::Config {
+            forcing: *self,
+            ..crate::Config::default()
+        };
+        crate::fields::validate_group(&config, Some(crate::FieldGroup::Forcing))
     }
 
     /// The force at time `t_s` (N).

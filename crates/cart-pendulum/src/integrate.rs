@@ -43,12 +43,13 @@ impl Integrator {
         }
     }
 
-    /// Global order of accuracy in Δt (for dopri5, of the controlled solution).
-    pub const fn order(self) -> u32 {
+    /// The label the page's integrator menu shows.
+    pub const fn label(self) -> &'static str {
         match self {
-            Integrator::SeedEuler | Integrator::SemiImplicitEuler => 1,
-            Integrator::Rk4 => 4,
-            Integrator::Dopri5 => 5,
+            Integrator::SeedEuler => "Report's Euler (faithful)",
+            Integrator::SemiImplicitEuler => "Semi-implicit Euler",
+            Integrator::Rk4 => "RK4",
+            Integrator::Dopri5 => "Adaptive Dormand–Prince",
         }
     }
 }

@@ -41,15 +41,20 @@ mod analysis;
 mod config;
 mod dynamics;
 mod error;
+mod fields;
 mod forcing;
 mod integrate;
 mod presets;
 mod state;
 
-pub use analysis::{count_direction_reversals, ReversalCounter};
-pub use config::{limits, Config, Trajectory, DIVERGENCE_LIMIT, MAX_SAMPLES};
+pub use analysis::{count_direction_reversals, EnergyLedger, EnergyRow, ReversalCounter};
+pub use config::{Config, Trajectory, DIVERGENCE_LIMIT, MAX_SAMPLES};
 pub use dynamics::{CartPendulum, Parameters};
 pub use error::{ConfigError, FieldRange};
+pub use fields::{
+    field, limits, Choice, ChoiceField, DisplayUnit, Field, FieldGroup, FieldKind, NumberField,
+    Slider, FIELDS,
+};
 pub use forcing::{Forcing, Waveform};
 pub use integrate::{Dopri5Tolerances, Integrator};
 pub use presets::{experiment, Experiment, EXPERIMENT_NUMBERS};

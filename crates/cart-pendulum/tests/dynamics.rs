@@ -48,7 +48,7 @@ fn mass_matrix_matches_equation_25_at_the_report_defaults() {
     let c = m.centrifugal_matrix(theta);
     assert_eq!(c.y_axis.x, -0.3 * 0.5 * theta.sin());
     assert_eq!((c.x_axis.x, c.x_axis.y, c.y_axis.y), (0.0, 0.0, 0.0));
-    let g = m.gravity_vector(theta);
+    let g = m.gravity_vector(DVec2::new(0.0, theta));
     assert_eq!(g, DVec2::new(0.0, 0.3 * 9.81 * 0.5 * theta.sin()));
 }
 
@@ -219,7 +219,7 @@ proptest! {
         prop_assert!(close(h[(2, 3)], mm.y_axis.x, mass_scale, 1e-13));
         prop_assert!(close(h[(3, 2)], mm.x_axis.y, mass_scale, 1e-13));
         prop_assert!(close(h[(3, 3)], mm.y_axis.y, mass_scale, 1e-13));
-        let rest = m.centrifugal_matrix(s.q.y) * (s.qdot * s.qdot) + m.gravity_vector(s.q.y);
+        let rest = m.centrifugal_matrix(s.q.y) * (s.qdot * s.qdot) + m.gravity_vector(s.q);
         for row in 0..2 {
             let from_l = h[(2 + row, 0)] * s.qdot.x + h[(2 + row, 1)] * s.qdot.y - grad[row];
             let scale = m2 * l * (s.qdot.y * s.qdot.y + s.qdot.x.abs() * s.qdot.y.abs() + g) + 1e-12;
@@ -232,7 +232,7 @@ proptest! {
         (m1, m2, l, g, s) in params_and_state(), f in -100.0f64..100.0,
         b_cart in 0.0f64..5.0, b_pivot in 0.0f64..5.0
     ) {
-        let m = CartPendulum::new(Parameters { m1, m2, l, g, b_cart, b_pivot }).unwrap();
+        let m = CartPendulum::new(Parameters { m1, m2, l, g, b_cart, b_pivot, k_spring: 0.0 }).unwrap();
         let a = m.acceleration(&s, f);
         // dE/dt = ∂E/∂q · q̇ + ∂E/∂q̇ · q̈, with E's gradient from SPEC's K and U.
         let (th, xd, thd) = (s.q.y, s.qdot.x, s.qdot.y);

@@ -29,14 +29,16 @@ fn config() -> impl Strategy<Value = Config> {
         within(limits::G),
         within(limits::B_CART),
         within(limits::B_PIVOT),
+        within(limits::K_SPRING),
     )
-        .prop_map(|(m1, m2, l, g, b_cart, b_pivot)| Parameters {
+        .prop_map(|(m1, m2, l, g, b_cart, b_pivot, k_spring)| Parameters {
             m1,
             m2,
             l,
             g,
             b_cart,
             b_pivot,
+            k_spring,
         });
     let forcing = (
         within(limits::AMPLITUDE),

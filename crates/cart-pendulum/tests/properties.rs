@@ -30,7 +30,7 @@ prop_compose! {
         integrator in integrator(), dt in within(limits::DT),
     ) -> Config {
         Config {
-            params: Parameters { m1, m2, l, g, b_cart, b_pivot },
+            params: Parameters { m1, m2, l, g, b_cart, b_pivot, k_spring: 0.0 },
             forcing: Forcing { amplitude, frequency, phase, waveform: if cos { Waveform::Cos } else { Waveform::Sin } },
             initial: State::new(x0, theta0, xdot0, thetadot0),
             integrator,

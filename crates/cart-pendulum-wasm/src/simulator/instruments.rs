@@ -5,7 +5,7 @@
 //! aggregate math (drift, deviations) itself, which keeps the module small.
 
 use super::{Simulator, ROW};
-use cart_pendulum::{CartPendulum, DVec2, ReversalCounter, State};
+use cart_pendulum::{CartPendulum, DVec2, EnergyLedger, ReversalCounter, State};
 use wasm_bindgen::prelude::*;
 
 /// Numbers per row of [`Simulator::energies`]: `K, U, E, p, W_f, W_d`.
@@ -21,29 +21,24 @@ fn state(row: &[f64]) -> State {
 #[wasm_bindgen]
 impl Simulator {
     /// Rows `[K, U, E, p, W_f, W_d]` (J, J, J, kg·m/s, J, J), one per sample of the last
-    /// run; `W_f = ∫ f ẋ dt` and `W_d = ∫ (b_cart ẋ² + b_pivot θ̇²) dt` by the trapezoidal rule.
+    /// run, from the core's [`EnergyLedger`] (`W_f = ∫ f ẋ dt`, `W_d = ∫ (b_cart ẋ² +
+    /// b_pivot θ̇²) dt` by the trapezoidal rule; `U` includes the wall spring).
     pub fn energies(&self) -> Vec<f64> {
         let Some(model) = self.model() else {
             return Vec::new();
         };
+        let mut ledger = EnergyLedger::new(model);
         let mut out = Vec::with_capacity(self.force_column().len() * ENERGY_ROW);
-        let (mut w_f, mut w_d, mut last) = (0.0, 0.0, (0.0, 0.0, 0.0));
-        for (i, (row, &f)) in self
-            .rows
-            .chunks_exact(ROW)
-            .zip(self.force_column())
-            .enumerate()
-        {
-            let s = state(row);
-            let (p_f, p_d) = (model.force_power(&s, f), model.damping_power(&s));
-            if i > 0 {
-                let half = 0.5 * (row[0] - last.0);
-                w_f += half * (last.1 + p_f);
-                w_d += half * (last.2 + p_d);
-            }
-            last = (row[0], p_f, p_d);
-            let (k, u) = (model.kinetic_energy(&s), model.potential_energy(&s));
-            out.extend_from_slice(&[k, u, k + u, model.horizontal_momentum(&s), w_f, w_d]);
+        for (row, &f) in self.rows.chunks_exact(ROW).zip(self.force_column()) {
+            let e = ledger.push(row[0], &state(row), f);
+            out.extend_from_slice(&[
+                e.kinetic_j,
+                e.potential_j,
+                e.total_j,
+                e.momentum_kg_mps,
+                e.force_work_j,
+                e.damping_loss_j,
+            ]);
         }
         out
     }
@@ -77,7 +72,7 @@ impl Simulator {
         let mut out = Vec::with_capacity(DYNAMICS_LEN);
         out.extend_from_slice(&model.mass_matrix(s.q.y).transpose().to_cols_array());
         out.extend_from_slice(&model.centrifugal_matrix(s.q.y).transpose().to_cols_array());
-        for v in [model.gravity_vector(s.q.y), qddot, tau, residual] {
+        for v in [model.gravity_vector(s.q), qddot, tau, residual] {
             out.extend_from_slice(&v.to_array());
         }
         out
