@@ -1,7 +1,7 @@
 //! `cart-pendulum simulate …`: runs one simulation and writes CSV rows
 //! `t,x,theta,xdot,thetadot` to stdout.
 
-use cart_pendulum::{experiment, Config, ConfigError, Integrator, Waveform};
+use cart_pendulum::{experiment, Config, ConfigError, Field, FieldKind, FIELDS};
 use clap::{Args, Parser, Subcommand};
 use std::io::{self, BufWriter, Write};
 use std::process::ExitCode;
@@ -25,102 +25,149 @@ struct SimulateArgs {
     /// Start from the report's experiment N (1–4); other flags override its values.
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u8).range(1..=4))]
     preset: Option<u8>,
-    /// Integrator: seed-euler (the report's), semi-implicit-euler, rk4, dopri5.
-    #[arg(long, value_name = "NAME", default_value = "rk4", value_parser = parse_integrator)]
-    integrator: Integrator,
-    /// Time step Δt (s) [default: 0.001].
-    #[arg(long, value_name = "S", allow_negative_numbers = true)]
-    dt: Option<f64>,
-    /// Run length (s) [default: 20].
-    #[arg(long, value_name = "S", allow_negative_numbers = true)]
-    duration: Option<f64>,
     /// Write one row every K steps (t = 0 and the last step are always written).
     #[arg(long, value_name = "K", default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
     every: u64,
-    /// Cart mass m1 (kg) [default: 1].
-    #[arg(long, value_name = "KG", allow_negative_numbers = true)]
-    m1: Option<f64>,
-    /// Pendulum (bob) mass m2 (kg) [default: 0.3].
-    #[arg(long, value_name = "KG", allow_negative_numbers = true)]
-    m2: Option<f64>,
-    /// Rod length l (m) [default: 0.5].
-    #[arg(long, value_name = "M", allow_negative_numbers = true)]
-    l: Option<f64>,
-    /// Gravity g (m/s²) [default: 9.81].
-    #[arg(long, value_name = "M/S2", allow_negative_numbers = true)]
-    g: Option<f64>,
-    /// Viscous cart damping b_cart (N·s/m) [default: 0].
-    #[arg(long, value_name = "N·S/M", allow_negative_numbers = true)]
-    b_cart: Option<f64>,
-    /// Viscous hinge damping b_pivot (N·m·s/rad) [default: 0].
-    #[arg(long, value_name = "N·M·S/RAD", allow_negative_numbers = true)]
-    b_pivot: Option<f64>,
-    /// Force amplitude A (N) in f(t) = A sin(2π ν t + φ) [default: 2].
-    #[arg(long, value_name = "N", allow_negative_numbers = true)]
-    amplitude: Option<f64>,
-    /// Force frequency ν (Hz) [default: 0.5].
-    #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
-    frequency: Option<f64>,
-    /// Force phase φ (rad) [default: 0].
-    #[arg(long, value_name = "RAD", allow_negative_numbers = true)]
-    phase: Option<f64>,
-    /// Force waveform: sin or cos (cos = sin shifted by +90°) [default: sin].
-    #[arg(long, value_name = "sin|cos", value_parser = parse_waveform)]
-    waveform: Option<Waveform>,
-    /// Initial cart position x0 (m) [default: 0].
-    #[arg(long, value_name = "M", allow_negative_numbers = true)]
-    x0: Option<f64>,
-    /// Initial angle θ0 (rad) from the downward vertical [default: 0].
-    #[arg(long, value_name = "RAD", allow_negative_numbers = true)]
-    theta0: Option<f64>,
-    /// Initial cart velocity ẋ0 (m/s) [default: 0].
-    #[arg(long, value_name = "M/S", allow_negative_numbers = true)]
-    xdot0: Option<f64>,
-    /// Initial angular velocity θ̇0 (rad/s) [default: 0].
-    #[arg(long, value_name = "RAD/S", allow_negative_numbers = true)]
-    thetadot0: Option<f64>,
+    #[command(flatten)]
+    fields: FieldFlags,
 }
 
-fn parse_integrator(s: &str) -> Result<Integrator, String> {
-    s.parse().map_err(|e: ConfigError| e.to_string())
+/// One flag per row of the field table (`--m1`, `--b-cart`, `--integrator`, …): the values
+/// given on the command line, to apply over the preset or the defaults.
+#[derive(Debug, Clone, Default)]
+struct FieldFlags {
+    given: Vec<(&'static Field, FlagValue)>,
 }
 
-fn parse_waveform(s: &str) -> Result<Waveform, String> {
-    s.parse().map_err(|e: ConfigError| e.to_string())
+/// A flag's parsed value.
+#[derive(Debug, Clone)]
+enum FlagValue {
+    Number(f64),
+    Name(String),
+}
+
+/// The flag that sets `field`: its name with `_` spelt `-`.
+fn flag_name(field: &Field) -> String {
+    field.name.replace('_', "-")
+}
+
+/// `--help` text of a field's flag: label, symbol, unit, allowed values and default.
+fn flag_help(field: &Field) -> String {
+    match &field.kind {
+        FieldKind::Number(n) => {
+            let unit = if field.unit.is_empty() {
+                String::new()
+            } else {
+                format!(" ({})", field.unit)
+            };
+            format!(
+                "{} {}{unit}; allowed {} [default: {}]",
+                field.label, field.symbol, n.range, n.default
+            )
+        }
+        FieldKind::Choice(c) => {
+            let names: Vec<String> = c
+                .choices
+                .iter()
+                .map(|choice| match choice.label {
+                    label if label == choice.name => label.to_owned(),
+                    label => format!("{} ({label})", choice.name),
+                })
+                .collect();
+            format!(
+                "{}: {} [default: {}]",
+                field.label,
+                names.join(", "),
+                c.default
+            )
+        }
+    }
+}
+
+impl clap::Args for FieldFlags {
+    fn augment_args(cmd: clap::Command) -> clap::Command {
+        FIELDS.iter().fold(cmd, |cmd, field| {
+            let arg = clap::Arg::new(field.name)
+                .long(flag_name(field))
+                .help(flag_help(field));
+            let arg = match &field.kind {
+                FieldKind::Number(n) => {
+                    let range = n.range;
+                    arg.value_name(if field.unit.is_empty() {
+                        "X"
+                    } else {
+                        field.unit
+                    })
+                    .allow_negative_numbers(true)
+                    .value_parser(move |text: &str| {
+                        text.trim()
+                            .parse::<f64>()
+                            .map_err(|_| format!("{text:?} is not a number: allowed is {range}"))
+                    })
+                }
+                FieldKind::Choice(c) => {
+                    let set = c.set;
+                    // The core's own check, so a bad name gets the same one-line message
+                    // as in the JS API.
+                    arg.value_name("NAME").value_parser(move |text: &str| {
+                        set(&mut Config::default(), text)
+                            .map(|()| text.to_owned())
+                            .map_err(|e| e.to_string())
+                    })
+                }
+            };
+            cmd.arg(arg)
+        })
+    }
+
+    fn augment_args_for_update(cmd: clap::Command) -> clap::Command {
+        Self::augment_args(cmd)
+    }
+}
+
+impl clap::FromArgMatches for FieldFlags {
+    fn from_arg_matches(matches: &clap::ArgMatches) -> Result<Self, clap::Error> {
+        let mut flags = FieldFlags::default();
+        flags.update_from_arg_matches(matches)?;
+        Ok(flags)
+    }
+
+    fn update_from_arg_matches(&mut self, matches: &clap::ArgMatches) -> Result<(), clap::Error> {
+        for field in FIELDS {
+            let value = match &field.kind {
+                FieldKind::Number(_) => matches
+                    .get_one::<f64>(field.name)
+                    .map(|&v| FlagValue::Number(v)),
+                FieldKind::Choice(_) => matches
+                    .get_one::<String>(field.name)
+                    .map(|name| FlagValue::Name(name.clone())),
+            };
+            if let Some(value) = value {
+                self.given.push((field, value));
+            }
+        }
+        Ok(())
+    }
 }
 
 impl SimulateArgs {
     /// The preset (or the library's defaults) with every given flag applied on top.
-    fn config(&self) -> Config {
+    fn config(&self) -> Result<Config, ConfigError> {
         let mut c = match self.preset {
             Some(n) => experiment(n).map(|e| e.config).unwrap_or_default(),
             None => Config::default(),
         };
-        c.integrator = self.integrator;
-        let set = |slot: &mut f64, value: Option<f64>| {
-            if let Some(v) = value {
-                *slot = v;
+        // The presets carry the report's Euler; the CLI runs RK4 unless told otherwise.
+        c.integrator = Config::default().integrator;
+        for (field, value) in &self.fields.given {
+            match (&field.kind, value) {
+                (FieldKind::Number(n), FlagValue::Number(v)) => (n.set)(&mut c, *v),
+                (FieldKind::Choice(choice), FlagValue::Name(name)) => (choice.set)(&mut c, name)?,
+                // Each flag was parsed by its own field's parser, so the kinds always match.
+                _ => {}
             }
-        };
-        set(&mut c.dt, self.dt);
-        set(&mut c.duration, self.duration);
-        set(&mut c.params.m1, self.m1);
-        set(&mut c.params.m2, self.m2);
-        set(&mut c.params.l, self.l);
-        set(&mut c.params.g, self.g);
-        set(&mut c.params.b_cart, self.b_cart);
-        set(&mut c.params.b_pivot, self.b_pivot);
-        set(&mut c.forcing.amplitude, self.amplitude);
-        set(&mut c.forcing.frequency, self.frequency);
-        set(&mut c.forcing.phase, self.phase);
-        set(&mut c.initial.q.x, self.x0);
-        set(&mut c.initial.q.y, self.theta0);
-        set(&mut c.initial.qdot.x, self.xdot0);
-        set(&mut c.initial.qdot.y, self.thetadot0);
-        if let Some(w) = self.waveform {
-            c.forcing.waveform = w;
         }
-        c
+        Ok(c)
     }
 }
 
@@ -148,9 +195,11 @@ fn main() -> ExitCode {
         }
     };
     let Command::Simulate(args) = cli.command;
-    let config = args.config();
-    let trajectory = match config.trajectory() {
-        Ok(t) => t,
+    let run = args
+        .config()
+        .and_then(|config| Ok((config, config.trajectory()?)));
+    let (config, trajectory) = match run {
+        Ok(run) => run,
         Err(e) => {
             eprintln!("error: --{}: {e}", e.field().replace('_', "-"));
             return ExitCode::from(USAGE_ERROR);

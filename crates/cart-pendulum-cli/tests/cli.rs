@@ -162,3 +162,46 @@ fn a_diverging_run_keeps_its_rows_and_says_when_it_diverged() {
     assert!(printed.len() >= 2);
     assert!(printed.iter().flatten().all(|v| v.is_finite()));
 }
+
+#[test]
+fn every_field_of_the_table_has_a_flag_listed_in_help_with_its_unit_and_range() {
+    let out = cli(&["simulate", "--help"]);
+    assert!(out.status.success());
+    let help = String::from_utf8(out.stdout).unwrap();
+    for field in cart_pendulum::FIELDS {
+        let flag = format!("--{} ", field.name.replace('_', "-"));
+        let line = help
+            .lines()
+            .find(|line| line.trim_start().starts_with(&flag))
+            .unwrap_or_else(|| panic!("no {flag} in --help:\n{help}"));
+        if let Some(n) = field.number() {
+            assert!(line.contains(&n.range.to_string()), "{line}");
+        }
+    }
+}
+
+#[test]
+fn the_wall_spring_flag_reaches_the_run() {
+    let out = cli(&[
+        "simulate",
+        "--k-spring",
+        "50",
+        "--amplitude",
+        "0",
+        "--x0",
+        "0.1",
+        "--duration",
+        "1",
+    ]);
+    assert!(out.status.success());
+    let mut config = cart_pendulum::Config::default();
+    config.params.k_spring = 50.0;
+    config.forcing.amplitude = 0.0;
+    config.initial.q.x = 0.1;
+    config.duration = 1.0;
+    let expected: Vec<[f64; 5]> = config.trajectory().unwrap().map(|s| s.to_row()).collect();
+    let printed = rows(&out.stdout);
+    assert_eq!(printed, expected);
+    // Released at x0 = 0.1 m, the spring pulls the cart through its rest point x = 0.
+    assert!(printed.iter().any(|row| row[1] < 0.0));
+}
