@@ -5,7 +5,7 @@
 #![cfg(target_arch = "wasm32")]
 
 use cart_pendulum::{experiment, Config, Integrator, Waveform};
-use cart_pendulum_wasm::{default_config, integrators, limits, presets, Scene, Simulator};
+use cart_pendulum_wasm::{default_config, fields, integrators, limits, presets, Scene, Simulator};
 use js_sys::{Array, Object, Reflect};
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
@@ -73,6 +73,7 @@ fn empty_config_and_missing_config_resolve_every_field_to_the_reports_default() 
             ("g", 9.81),
             ("b_cart", 0.0),
             ("b_pivot", 0.0),
+            ("k_spring", 0.0),
             ("amplitude", 2.0),
             ("frequency", 0.5),
             ("phase", 0.0),
@@ -88,7 +89,10 @@ fn empty_config_and_missing_config_resolve_every_field_to_the_reports_default() 
         }
         assert_eq!(text(&c, "waveform"), "sin");
         assert_eq!(text(&c, "integrator"), "rk4");
-        assert_eq!(Object::keys(c.unchecked_ref::<Object>()).length(), 17);
+        assert_eq!(
+            Object::keys(c.unchecked_ref::<Object>()).length() as usize,
+            cart_pendulum::FIELDS.len()
+        );
     }
     let d = default_config();
     assert_eq!(num(&d, "m2"), 0.3);
@@ -104,6 +108,7 @@ fn given_fields_override_defaults_and_the_resolved_config_echoes_them() {
         ("g", 1.62.into()),
         ("b_cart", 0.1.into()),
         ("b_pivot", 0.01.into()),
+        ("k_spring", 40.0.into()),
         ("amplitude", 3.0.into()),
         ("frequency", 1.5.into()),
         ("phase", 0.25.into()),
@@ -577,4 +582,71 @@ fn drawing_with_nonsense_numbers_neither_traps_nor_throws() {
     scene.draw(&ctx, 0.0, 0.0, 0.0, f64::NAN, f64::NAN, f64::NAN);
     assert!(scene.l() > 0.0);
     assert_module_still_works();
+}
+
+#[wasm_bindgen_test]
+fn fields_lists_every_row_of_the_core_table_in_order_with_its_range_display_and_slider() {
+    let list: Array = fields().dyn_into().unwrap();
+    assert_eq!(list.length() as usize, cart_pendulum::FIELDS.len());
+    for (row, f) in list.iter().zip(cart_pendulum::FIELDS) {
+        assert_eq!(text(&row, "name"), f.name);
+        assert_eq!(text(&row, "symbol"), f.symbol);
+        assert_eq!(text(&row, "group"), f.group.name());
+        match f.number() {
+            Some(n) => {
+                assert_eq!(text(&row, "kind"), "number");
+                assert_eq!(num(&row, "default"), n.default);
+                assert_eq!(
+                    (num(&row, "min"), num(&row, "max")),
+                    (n.range.min, n.range.max)
+                );
+                assert_eq!(text(&row, "text"), n.range.to_string());
+                assert_eq!(num(&get(&row, "display"), "scale"), n.display.scale);
+                let slider = get(&row, "slider");
+                match n.slider {
+                    Some(s) => assert_eq!(num(&slider, "step"), s.step),
+                    None => assert!(slider.is_null(), "{} slider", f.name),
+                }
+            }
+            None => {
+                assert_eq!(text(&row, "kind"), "choice");
+                let choices: Array = get(&row, "choices").dyn_into().unwrap();
+                assert_eq!(choices.length() as usize, f.choice().unwrap().choices.len());
+            }
+        }
+    }
+    // Spot checks of the shape the page relies on.
+    let theta0 = list.iter().find(|r| text(r, "name") == "theta0").unwrap();
+    assert_eq!(text(&get(&theta0, "display"), "unit"), "°");
+    assert_eq!(num(&get(&theta0, "slider"), "max"), 180.0);
+    let cos = get(
+        &get(&list.get(10), "choices")
+            .dyn_into::<Array>()
+            .unwrap()
+            .get(1),
+        "label",
+    );
+    assert_eq!(cos.as_string().unwrap(), "cos (sin shifted by 90°)");
+}
+
+#[wasm_bindgen_test]
+fn a_wall_spring_given_through_the_js_config_runs_as_the_core_runs_it_to_the_bit() {
+    let input = obj(&[("k_spring", 50.0.into()), ("x0", 0.2.into())]);
+    let (sim, rows) = run(input, JsValue::UNDEFINED);
+    let mut config = Config::default();
+    config.params.k_spring = 50.0;
+    config.initial.q.x = 0.2;
+    assert_eq!(bits(&rows), bits(&core_rows(&config).0));
+    assert_eq!(num(&sim.config(), "k_spring"), 50.0);
+    let bad = Simulator::new(Some(obj(&[("k_spring", (-1.0).into())])));
+    let message = bad
+        .err()
+        .unwrap()
+        .dyn_into::<js_sys::Error>()
+        .unwrap()
+        .message();
+    assert_eq!(
+        String::from(message),
+        "k_spring (wall spring stiffness) = -1 is out of range: allowed is 0 ≤ k_spring ≤ 10000 N/m"
+    );
 }
