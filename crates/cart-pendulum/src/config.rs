@@ -154,7 +154,9 @@ impl EnergyAllowance {
 }
 
 impl Trajectory {
-    fn new(config: &Config) -> Self {
+    /// A trajectory of a config whose fields the caller has validated (its sample count may
+    /// exceed [`MAX_SAMPLES`]: nothing is stored).
+    pub(crate) fn new(config: &Config) -> Self {
         // `trajectory()` validated the whole config, parameters included.
         let model = CartPendulum::new_unchecked(config.params);
         let adaptive = (config.integrator == Integrator::Dopri5).then(|| {

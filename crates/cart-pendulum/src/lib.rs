@@ -46,6 +46,7 @@ mod forcing;
 mod integrate;
 mod presets;
 mod state;
+mod theory;
 
 pub use analysis::{count_direction_reversals, EnergyLedger, EnergyRow, ReversalCounter};
 pub use config::{Config, Trajectory, DIVERGENCE_LIMIT, MAX_SAMPLES};
@@ -59,5 +60,16 @@ pub use forcing::{Forcing, Waveform};
 pub use integrate::{Dopri5Tolerances, Integrator};
 pub use presets::{experiment, Experiment, EXPERIMENT_NUMBERS};
 pub use state::{Sample, State};
+pub use theory::{
+    complex::Complex,
+    convergence,
+    linear::{Equilibrium, Linearization, Mode, UnknownEquilibrium},
+    newton::NewtonForces,
+    response::{
+        AmplitudeRow, LinearDifference, LinearResponse, PeriodMeter, AMPLITUDE_DEMO_THETA0_RAD,
+    },
+    stroboscope::Stroboscope,
+    terms::EquationTerms,
+};
 
 pub use glam::{DMat2, DVec2};
