@@ -1,5 +1,7 @@
 //! The linearisation about the hanging and the upright equilibrium: closed forms, an
 //! independent Jacobian, the characteristic polynomial of A, and LAPACK's eigenvalues.
+// Matrix code reads as the maths does, with row and column indices.
+#![allow(clippy::needless_range_loop)]
 
 use cart_pendulum::{CartPendulum, Complex, Equilibrium, Linearization, Parameters, State};
 use std::f64::consts::{PI, TAU};
@@ -25,7 +27,11 @@ fn hanging_report_pendulum_has_omega_squared_g_m1_plus_m2_over_m1_l_and_a_1_2441
     assert_eq!(modes.len(), 1, "{modes:?}");
     assert!((modes[0].omega_rad_s - omega).abs() <= 1e-14 * omega);
     assert!((modes[0].omega_rad_s - 5.0503).abs() < 5e-5);
-    assert!((modes[0].period_s - 1.2441).abs() < 5e-5, "{}", modes[0].period_s);
+    assert!(
+        (modes[0].period_s - 1.2441).abs() < 5e-5,
+        "{}",
+        modes[0].period_s
+    );
     assert_eq!(modes[0].damping_ratio, 0.0);
     assert_eq!(lin.unstable_eigenvalue(), None);
 }
@@ -103,7 +109,10 @@ fn a_and_b_equal_central_differences_of_the_nonlinear_dynamics_with_damping_and_
             let mut minus = [0.0; 4];
             plus[j] = h;
             minus[j] = -h;
-            let (fp, fm) = (vector_field(&m, eq, plus, 0.0), vector_field(&m, eq, minus, 0.0));
+            let (fp, fm) = (
+                vector_field(&m, eq, plus, 0.0),
+                vector_field(&m, eq, minus, 0.0),
+            );
             for i in 0..4 {
                 let numeric = (fp[i] - fm[i]) / (2.0 * h);
                 let scale = 1.0 + lin.a[i][j].abs();
@@ -208,7 +217,10 @@ fn with_the_wall_spring_and_no_damping_the_modes_are_the_roots_of_det_k_minus_om
     let (k11, k22) = (p.k_spring, p.m2 * p.g * p.l);
     let (a, b, c) = (m11 * m22 - m12 * m12, -(k11 * m22 + k22 * m11), k11 * k22);
     let root = (b * b - 4.0 * a * c).sqrt();
-    let expected = [((-b - root) / (2.0 * a)).sqrt(), ((-b + root) / (2.0 * a)).sqrt()];
+    let expected = [
+        ((-b - root) / (2.0 * a)).sqrt(),
+        ((-b + root) / (2.0 * a)).sqrt(),
+    ];
     let lin = Linearization::of(&model(p), Equilibrium::Down);
     let modes: Vec<_> = lin.modes().collect();
     assert_eq!(modes.len(), 2);
@@ -227,14 +239,22 @@ fn damping_moves_every_hanging_eigenvalue_into_the_left_half_plane_and_modes_car
         ..report()
     };
     let lin = Linearization::of(&model(p), Equilibrium::Down);
-    assert!(lin.eigenvalues.iter().all(|z| z.re < 0.0), "{:?}", lin.eigenvalues);
+    assert!(
+        lin.eigenvalues.iter().all(|z| z.re < 0.0),
+        "{:?}",
+        lin.eigenvalues
+    );
     for mode in lin.modes() {
         assert!(mode.damping_ratio > 0.0 && mode.damping_ratio < 1.0);
         let z = Complex::new(
             -mode.damping_ratio * mode.natural_omega_rad_s,
             mode.omega_rad_s,
         );
-        let residual = lin.eigenvalues.iter().map(|e| (*e - z).abs()).fold(f64::MAX, f64::min);
+        let residual = lin
+            .eigenvalues
+            .iter()
+            .map(|e| (*e - z).abs())
+            .fold(f64::MAX, f64::min);
         assert!(residual < 1e-12 * mode.natural_omega_rad_s);
     }
     // The upright stays unstable: a passive spring and damping cannot hold it.
@@ -289,10 +309,16 @@ fn a_b_and_the_eigenvalues_match_scipy_for_every_reference_setup() {
         let lin = Linearization::of(&model(r.params), r.equilibrium);
         let who = format!("{} {}", r.case, r.equilibrium);
         for (mine, theirs) in lin.a_row_major().iter().zip(r.a) {
-            assert!((mine - theirs).abs() <= 1e-13 * (1.0 + theirs.abs()), "{who}: A");
+            assert!(
+                (mine - theirs).abs() <= 1e-13 * (1.0 + theirs.abs()),
+                "{who}: A"
+            );
         }
         for (mine, theirs) in lin.b.iter().zip(r.b) {
-            assert!((mine - theirs).abs() <= 1e-13 * (1.0 + theirs.abs()), "{who}: B");
+            assert!(
+                (mine - theirs).abs() <= 1e-13 * (1.0 + theirs.abs()),
+                "{who}: B"
+            );
         }
         let size = r.eigenvalues.iter().map(|z| z.abs()).fold(1.0, f64::max);
         // LAPACK's order is by its own noisy real parts, so match each to the nearest.
@@ -302,7 +328,11 @@ fn a_b_and_the_eigenvalues_match_scipy_for_every_reference_setup() {
                 .iter()
                 .map(|mine| (*mine - theirs).abs())
                 .fold(f64::MAX, f64::min);
-            assert!(gap <= 1e-11 * size, "{who}: {theirs:?} not in {:?}", lin.eigenvalues);
+            assert!(
+                gap <= 1e-11 * size,
+                "{who}: {theirs:?} not in {:?}",
+                lin.eigenvalues
+            );
         }
     }
 }
