@@ -48,15 +48,7 @@ impl Default for Config {
 impl Config {
     /// Every number 0, sin forcing, RK4: the blank the table's defaults are written on.
     pub(crate) const ZEROED: Config = Config {
-        params: Parameters {
-            m1: 0.0,
-            m2: 0.0,
-            l: 0.0,
-            g: 0.0,
-            b_cart: 0.0,
-            b_pivot: 0.0,
-            k_spring: 0.0,
-        },
+        params: Parameters::ZERO,
         forcing: Forcing::ZERO,
         initial: State::new(0.0, 0.0, 0.0, 0.0),
         integrator: Integrator::Rk4,

@@ -32,6 +32,17 @@ impl Default for Parameters {
 }
 
 impl Parameters {
+    /// Every parameter 0: not a valid model, the blank the field table's defaults fill in.
+    pub(crate) const ZERO: Parameters = Parameters {
+        m1: 0.0,
+        m2: 0.0,
+        l: 0.0,
+        g: 0.0,
+        b_cart: 0.0,
+        b_pivot: 0.0,
+        k_spring: 0.0,
+    };
+
     /// Checks every system field of [`crate::FIELDS`]; the first bad one is reported.
     pub fn validate(&self) -> Result<(), ConfigError> {
         let config = crate::Config {
