@@ -9,7 +9,7 @@ use std::process::ExitCode;
 
 /// Cart-pendulum dynamics simulator (SI units; angles in radians).
 #[derive(Parser, Debug)]
-#[command(name = "cart-pendulum", version, about)]
+#[command(name = "cart-pendulum", version, about, arg_required_else_help = true)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -33,18 +33,32 @@ fn main() -> ExitCode {
             return ExitCode::SUCCESS;
         }
         Err(e) => {
-            // clap's first line names the flag and the problem; the usage block after it
-            // would bury that, and we promise one line.
-            let rendered = e.render().to_string();
-            let first = rendered
-                .lines()
-                .next()
-                .unwrap_or("error: invalid arguments");
-            eprintln!("{first}");
+            eprint!("{}", usage_error_text(&e));
             return ExitCode::from(USAGE_ERROR);
         }
     };
     match cli.command {
         Command::Simulate(args) => simulate::run(&args),
+    }
+}
+
+/// What a usage error prints: a bad value gets the one line that names the flag and its
+/// range; anything else (no subcommand, an unknown flag) keeps clap's tips and usage, so a
+/// newcomer sees what to type.
+fn usage_error_text(error: &clap::Error) -> String {
+    use clap::error::ErrorKind;
+    let rendered = error.render().to_string();
+    let mut lines = rendered
+        .lines()
+        .filter(|line| !line.trim().is_empty() && !line.starts_with("For more information"));
+    match error.kind() {
+        ErrorKind::ValueValidation | ErrorKind::InvalidValue => {
+            format!("{}\n", lines.next().unwrap_or("error: invalid value"))
+        }
+        // No subcommand given: clap's help, which lists the subcommands.
+        ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand | ErrorKind::MissingSubcommand => {
+            format!("error: no subcommand given\n\n{rendered}")
+        }
+        _ => lines.map(|line| format!("{line}\n")).collect(),
     }
 }

@@ -152,3 +152,17 @@ impl SetupArgs {
         Ok(c)
     }
 }
+
+/// The command that reproduces `config`: `simulate` with every field of the table spelt out
+/// (numbers at full round-trip precision).
+pub fn command_line(config: &Config) -> String {
+    let mut line = String::from("cart-pendulum simulate");
+    for field in FIELDS {
+        let value = match &field.kind {
+            FieldKind::Number(n) => (n.get)(config).to_string(),
+            FieldKind::Choice(c) => (c.get)(config).to_owned(),
+        };
+        line.push_str(&format!(" --{} {value}", flag_name(field)));
+    }
+    line
+}

@@ -106,9 +106,101 @@ fn bad_values_give_one_line_naming_the_flag_and_range_with_exit_status_2() {
     );
     assert_usage_error(&["simulate", "--waveform", "tan"], &["--waveform", "sin"]);
     assert_usage_error(&["simulate", "--preset", "5"], &["--preset", "5"]);
-    assert_usage_error(&["simulate", "--every", "0"], &["--every"]);
-    assert_usage_error(&["simulate", "--bogus"], &["--bogus"]);
-    assert_usage_error(&["frobnicate"], &["frobnicate"]);
+    assert_usage_error(&["simulate", "--every", "0"], &["--every", "≥ 1"]);
+    assert_usage_error(&["simulate", "--every", "-1"], &["--every", "≥ 1"]);
+    assert_usage_error(&["simulate", "--m1", "abc"], &["--m1", "0 < m1 ≤ 1000 kg"]);
+    assert_usage_error(
+        &["simulate", "--duration", "0.0004", "--dt", "0.001"],
+        &["--duration", "0.0004 s", "dt = 0.001 s"],
+    );
+}
+
+#[test]
+fn no_arguments_show_the_usage_and_the_subcommands_with_exit_status_2() {
+    let out = cli(&[]);
+    assert_eq!(out.status.code(), Some(2));
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    for needle in ["error:", "Usage: cart-pendulum <COMMAND>", "simulate"] {
+        assert!(stderr.contains(needle), "{stderr}");
+    }
+}
+
+#[test]
+fn a_misspelt_flag_or_subcommand_keeps_clap_tip_and_usage() {
+    for (args, tip) in [
+        (&["simulate", "--integrater", "rk4"][..], "'--integrator'"),
+        (&["simulat"][..], "'simulate'"),
+    ] {
+        let out = cli(args);
+        assert_eq!(out.status.code(), Some(2));
+        assert!(out.stdout.is_empty());
+        let stderr = String::from_utf8(out.stderr).unwrap();
+        assert!(stderr.contains("tip:") && stderr.contains(tip), "{stderr}");
+        assert!(stderr.contains("Usage:"), "{stderr}");
+    }
+}
+
+#[test]
+fn streaming_caps_the_rows_written_not_the_steps_streamed_through() {
+    // 2 000 000 steps of 10 µs, one row in a thousand: 2 001 rows and the header.
+    let args = [
+        "simulate",
+        "--duration",
+        "20",
+        "--dt",
+        "1e-5",
+        "--every",
+        "1000",
+    ];
+    let out = cli(&args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let printed = rows(&out.stdout);
+    assert_eq!(printed.len(), 2001);
+    assert_eq!(printed.last().unwrap()[0], 20.0);
+}
+
+#[test]
+fn print_config_writes_a_comment_line_that_reproduces_the_run_when_run_as_a_command() {
+    let out = cli(&[
+        "simulate",
+        "--preset",
+        "4",
+        "--duration",
+        "0.5",
+        "--print-config",
+    ]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let (comment, csv) = text.split_once('\n').unwrap();
+    let command = comment.strip_prefix("# cart-pendulum ").expect(comment);
+    assert!(
+        command.contains("--m2 1 ") && command.contains("--integrator rk4"),
+        "{command}"
+    );
+    let again = cli(&command.split(' ').collect::<Vec<_>>());
+    assert!(again.status.success());
+    assert_eq!(String::from_utf8(again.stdout).unwrap(), csv);
+}
+
+#[test]
+fn divergence_advice_fits_the_set_up_and_prints_a_rounded_time() {
+    // RK4 already: the advice must not be "choose RK4". A microgram cart under a 300 g bob.
+    let out = cli(&["simulate", "--m1", "1e-300", "--duration", "1"]);
+    assert_eq!(out.status.code(), Some(1));
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        stderr.contains("the rk4 integrator diverged at t = 0.001 s"),
+        "{stderr}"
+    );
+    assert!(
+        stderr.contains("--integrator dopri5") && stderr.contains("stiff"),
+        "{stderr}"
+    );
+    assert!(!stderr.contains("--integrator rk4"), "{stderr}");
 }
 
 #[test]

@@ -6,7 +6,7 @@ use crate::forcing::Forcing;
 use crate::integrate::{fixed_step, Dopri5, Dopri5Tolerances, Integrator};
 use crate::state::{Sample, State};
 
-/// The most samples one run may hold (memory stays bounded: 40 MB as `f64` rows of 5).
+/// The most samples one stored run may hold (memory stays bounded: 40 MB as `f64` rows of 5).
 pub const MAX_SAMPLES: usize = 1_000_000;
 
 /// A state component beyond this magnitude (m, rad, m/s or rad/s) counts as divergence.
@@ -56,15 +56,46 @@ impl Config {
         duration: 0.0,
     };
 
-    /// Checks every field in [`crate::FIELDS`] order; the first bad one is reported with
-    /// its allowed range.
+    /// Checks every field in [`crate::FIELDS`] order (the first bad one is reported with its
+    /// allowed range), that the run is at least one step long, and that it fits in
+    /// [`MAX_SAMPLES`] stored samples.
     pub fn validate(&self) -> Result<(), ConfigError> {
-        crate::fields::validate_group(self, None)?;
+        self.validate_fields()?;
         let samples = libm::round(self.duration / self.dt) + 1.0;
         if samples > MAX_SAMPLES as f64 {
             return Err(ConfigError::TooManySamples { samples });
         }
         Ok(())
+    }
+
+    /// [`Config::validate`] without the stored-sample cap: every field, and at least one step.
+    pub fn validate_fields(&self) -> Result<(), ConfigError> {
+        crate::fields::validate_group(self, None)?;
+        if libm::round(self.duration / self.dt) < 1.0 {
+            return Err(ConfigError::DurationBelowStep {
+                duration_s: self.duration,
+                dt_s: self.dt,
+            });
+        }
+        Ok(())
+    }
+
+    /// Validates for a run whose samples are consumed as they come (the CLI writes some of
+    /// them), so without the stored-sample cap. Every run still ends: the ranges of
+    /// `duration` and `dt` bound it to 600 s / 10 µs = 6·10⁷ steps.
+    pub fn stream(&self) -> Result<Trajectory, ConfigError> {
+        self.validate_fields()?;
+        Ok(Trajectory::new(self))
+    }
+
+    /// What to try when this set-up's run diverged.
+    pub fn divergence_advice(&self) -> DivergenceAdvice {
+        let ratio = self.params.m2 / self.params.m1;
+        DivergenceAdvice {
+            lower_dt: self.dt > crate::limits::DT.min,
+            adaptive: self.integrator != Integrator::Dopri5,
+            stiff_mass_ratio: (ratio >= STIFF_MASS_RATIO).then_some(ratio),
+        }
     }
 
     /// Number of Δt steps in the run: `round(duration / Δt)`.
@@ -91,6 +122,21 @@ impl Config {
         }
         Ok((rows, trajectory))
     }
+}
+
+/// A bob this many times heavier than the cart makes the equations stiff: the cart is
+/// flung by forces that an explicit step cannot follow.
+const STIFF_MASS_RATIO: f64 = 1e3;
+
+/// What to try after a divergence, decided from the set-up (the CLI and the page word it).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DivergenceAdvice {
+    /// Δt is above its minimum, so a smaller step may hold.
+    pub lower_dt: bool,
+    /// The integrator is a fixed-step one: Dormand–Prince adapts its step to the set-up.
+    pub adaptive: bool,
+    /// `m2 / m1` when it is so large the set-up is stiff, else `None`.
+    pub stiff_mass_ratio: Option<f64>,
 }
 
 /// The samples of one run, `t = 0, Δt, …`, produced lazily.

@@ -91,6 +91,13 @@ pub enum ConfigError {
         /// Samples the run would hold: `duration / dt + 1`.
         samples: f64,
     },
+    /// The run is shorter than one time step, so it would hold only `t = 0`.
+    DurationBelowStep {
+        /// The refused duration (s).
+        duration_s: f64,
+        /// The time step it is shorter than (s).
+        dt_s: f64,
+    },
 }
 
 impl ConfigError {
@@ -100,7 +107,9 @@ impl ConfigError {
             ConfigError::OutOfRange { range, .. } => range.field,
             ConfigError::UnknownIntegrator => "integrator",
             ConfigError::UnknownWaveform => "waveform",
-            ConfigError::TooManySamples { .. } => "duration",
+            ConfigError::TooManySamples { .. } | ConfigError::DurationBelowStep { .. } => {
+                "duration"
+            }
         }
     }
 }
@@ -131,6 +140,13 @@ impl ConfigError {
                     " samples: allowed is at most {} (shorten duration or raise dt)",
                     crate::MAX_SAMPLES
                 )
+            }
+            ConfigError::DurationBelowStep { duration_s, dt_s } => {
+                out.write_str("duration = ")?;
+                number(out, *duration_s)?;
+                out.write_str(" s is shorter than one time step dt = ")?;
+                number(out, *dt_s)?;
+                out.write_str(" s: raise duration or lower dt")
             }
         }
     }

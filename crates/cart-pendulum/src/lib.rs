@@ -16,6 +16,17 @@
 //!   [`CartPendulum::gravity_vector`].
 //! - Potential energy is zero with the bob hanging straight down (the report's constant
 //!   `m1 g l` is dropped: it changes no force).
+//! - **Wall spring** (an extension; `k_spring = 0`, no spring, in the report): a linear spring
+//!   from a wall to the cart pulls it towards `x = 0` with `−k_spring x`. Being conservative,
+//!   it enters the potential side of eq. (25), not τ: `G(q) = [k_spring x, m2 g l sin θ]`, and
+//!   `U` gains `½ k_spring x²` ([`CartPendulum::spring_energy`]).
+//!
+//! # The field table
+//!
+//! Every configuration field is one row of [`FIELDS`]: name, symbol, meaning, SI unit, the
+//! unit the page shows, default, allowed range, slider range and group. [`Config::default`],
+//! [`Config::validate`], [`limits`], the JS binding's config reader and `fields()`, the CLI's
+//! flags and the page's controls are all generated from it.
 //!
 //! # No `std`
 //!
@@ -48,7 +59,7 @@ mod presets;
 mod state;
 
 pub use analysis::{count_direction_reversals, EnergyLedger, EnergyRow, ReversalCounter};
-pub use config::{Config, Trajectory, DIVERGENCE_LIMIT, MAX_SAMPLES};
+pub use config::{Config, DivergenceAdvice, Trajectory, DIVERGENCE_LIMIT, MAX_SAMPLES};
 pub use dynamics::{CartPendulum, Parameters};
 pub use error::{ConfigError, FieldRange};
 pub use fields::{
