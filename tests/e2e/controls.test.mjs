@@ -92,7 +92,7 @@ test('changed controls reach the config in SI units and show in the readouts', a
   }
 });
 
-// SPEC's table of the report's experiments, as the controls show it.
+// docs/physics.md's table of the report's experiments, as the controls show it.
 const PRESETS = {
   1: { m1: '1', m2: '0.3', l: '0.5', g: '9.81', amplitude: '0', theta0: '-60', waveform: 'sin' },
   2: { m1: '1', m2: '0.3', l: '0.5', g: '9.81', amplitude: '2', theta0: '0', waveform: 'sin' },

@@ -2,7 +2,7 @@
 //! module so the simulator's download stays small: the page loads this one only when the
 //! user exports, inside a Web Worker.
 //!
-//! The animation is the report's (SPEC, "The report's pictures"): a frame every 0.1 s of
+//! The animation is the report's (docs/physics.md, "The report's pictures"): a frame every 0.1 s of
 //! simulated time, shown for 0.05 s each (`delay = 5` centiseconds), looping forever.
 //! The scene has few colours, so every frame is mapped pixel by pixel to the nearest entry
 //! of one fixed global palette (no NeuQuant): the scene's colours and the blends between

@@ -70,7 +70,7 @@
 //!
 //! ## Drawing
 //!
-//! The scene follows SPEC's "report's pictures": track `y = 0`, cart `W × H` centred at
+//! The scene follows docs/physics.md's "report's pictures": track `y = 0`, cart `W × H` centred at
 //! `(x, d + H/2)`, wheels of diameter `d` with left edges at `x − 2d` and `x + d`, rod from
 //! the cart centre to a black bob of radius `r`, with `H = l/4`, `W = 2.5 l/4`,
 //! `r = 0.15 l/4`, `d = 0.5 l/4`; view `[min x − l − d, max x + l + d]` ×

@@ -301,7 +301,7 @@ fn each_preset_config_runs_bit_for_bit_like_the_cores_experiment_for_the_full_20
 fn presets_carry_the_reports_table_values() {
     let list: Array = presets().dyn_into().unwrap();
     let sixty = -core::f64::consts::FRAC_PI_3;
-    // (m2, amplitude, waveform, theta0) per SPEC's table; all m1 = 1, l = 0.5, g = 9.81, 20 s.
+    // (m2, amplitude, waveform, theta0) per docs/physics.md's table; all m1 = 1, l = 0.5, g = 9.81, 20 s.
     let table = [
         (0.3, 0.0, "sin", sixty),
         (0.3, 2.0, "sin", 0.0),

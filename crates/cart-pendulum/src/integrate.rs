@@ -10,7 +10,7 @@ use core::str::FromStr;
 /// How the equations of motion are stepped in time.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Integrator {
-    /// The report's scheme (SPEC "faithful" mode): `q̇ᵢ₊₁ = q̇ᵢ + q̈ᵢ Δt`,
+    /// The report's scheme (docs/physics.md, "the report's integrator"): `q̇ᵢ₊₁ = q̇ᵢ + q̈ᵢ Δt`,
     /// `qᵢ₊₁ = qᵢ + q̇ᵢ Δt + ½ q̈ᵢ Δt²`. First order; adds energy.
     SeedEuler,
     /// Symplectic Euler: velocity first, then position with the new velocity. First

@@ -1,5 +1,5 @@
 //! Dynamics of a cart with a free pendulum, as derived in the BMED436 course report and
-//! specified in `SPEC.md`.
+//! specified in `docs/physics.md`.
 //!
 //! # Conventions
 //!

@@ -12,7 +12,7 @@ pub const EXPERIMENT_NUMBERS: [u8; 4] = [1, 2, 3, 4];
 /// One of the report's experiments.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Experiment {
-    /// 1 to 4, as numbered in SPEC.md.
+    /// 1 to 4, as numbered in docs/physics.md.
     pub number: u8,
     /// The report's figure that shows it (5 to 8).
     pub figure: u8,

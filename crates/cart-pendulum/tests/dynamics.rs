@@ -142,7 +142,7 @@ fn zero_gravity_and_zero_damping_are_valid_edges() {
     assert!(CartPendulum::new(p).is_ok());
 }
 
-/// The Lagrangian `L = K − U` of SPEC, written from the energies alone (no M, C, G), over
+/// The Lagrangian `L = K − U` of docs/physics.md, written from the energies alone (no M, C, G), over
 /// `v = [x, θ, ẋ, θ̇]`.
 fn lagrangian(m1: f64, m2: f64, l: f64, g: f64, v: [Dual2SVec64<4>; 4]) -> Dual2SVec64<4> {
     let [_x, th, xd, thd] = v;
@@ -234,7 +234,7 @@ proptest! {
     ) {
         let m = CartPendulum::new(Parameters { m1, m2, l, g, b_cart, b_pivot, k_spring: 0.0 }).unwrap();
         let a = m.acceleration(&s, f);
-        // dE/dt = ∂E/∂q · q̇ + ∂E/∂q̇ · q̈, with E's gradient from SPEC's K and U.
+        // dE/dt = ∂E/∂q · q̇ + ∂E/∂q̇ · q̈, with E's gradient from docs/physics.md's K and U.
         let (th, xd, thd) = (s.q.y, s.qdot.x, s.qdot.y);
         let de_dtheta = -m2 * l * th.sin() * xd * thd + m2 * g * l * th.sin();
         let de_dxd = (m1 + m2) * xd + m2 * l * th.cos() * thd;

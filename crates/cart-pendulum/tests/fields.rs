@@ -94,7 +94,7 @@ fn the_default_config_holds_every_rows_default_and_is_valid() {
             FieldKind::Choice(c) => assert_eq!((c.get)(&config), c.default, "{}", f.name),
         }
     }
-    // The report's experiment 2 under RK4 (SPEC's defaults).
+    // The report's experiment 2 under RK4 (docs/physics.md's defaults).
     assert_eq!(config.params.m2, 0.3);
     assert_eq!(config.forcing.frequency, 0.5);
     assert_eq!(config.params.k_spring, 0.0);

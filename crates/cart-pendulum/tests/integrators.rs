@@ -5,7 +5,7 @@ use cart_pendulum::{
     experiment, CartPendulum, Config, Forcing, Integrator, Parameters, Sample, State,
 };
 
-/// Small-oscillation angular frequency from SPEC: ω² = g (m1 + m2) / (m1 l).
+/// Small-oscillation angular frequency from docs/physics.md: ω² = g (m1 + m2) / (m1 l).
 fn omega_small(p: &Parameters) -> f64 {
     (p.g * (p.m1 + p.m2) / (p.m1 * p.l)).sqrt()
 }
@@ -55,7 +55,7 @@ fn rk4_conserves_energy_and_momentum_within_its_fourth_order_bound_on_experiment
     let (de, dp) = drifts(&config);
     assert!(de < bound, "energy drift {de:e} ≥ bound {bound:e}");
     assert!(dp < bound, "momentum drift {dp:e} ≥ bound {bound:e}");
-    // SPEC: an accurate integrator holds energy to about 1e-11 relative over this run.
+    // docs/physics.md: an accurate integrator holds energy to about 1e-11 relative over this run.
     assert!(de < 5e-11, "energy drift {de:e}");
 }
 
@@ -154,7 +154,7 @@ fn small_oscillation_period_matches_spec_formula() {
     assert!(crossings.len() >= 9, "{} crossings", crossings.len());
     let measured = (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
     let expected = 2.0 * std::f64::consts::PI / omega_small(&config.params);
-    // SPEC: ≈ 1.2441 s for the defaults. Amplitude 0.01 rad lengthens it by ~θ₀²/16 ≈ 6e-6.
+    // docs/physics.md: ≈ 1.2441 s for the defaults. Amplitude 0.01 rad lengthens it by ~θ₀²/16 ≈ 6e-6.
     assert!((expected - 1.2441).abs() < 1e-4);
     assert!(
         (measured / expected - 1.0).abs() < 5e-5,
@@ -205,7 +205,7 @@ fn with_damping_and_no_force_energy_only_decreases() {
     assert!(energies.last().unwrap() < &(0.5 * energies[0]));
 }
 
-/// The report's listing, transcribed independently of the library (with SPEC's
+/// The report's listing, transcribed independently of the library (with docs/physics.md's
 /// corrections): M \ (τ − C − G) by Gaussian elimination, then its two update lines.
 fn report_listing(config: &Config) -> Vec<[f64; 4]> {
     let Parameters { m1, m2, l, g, .. } = config.params;

@@ -81,7 +81,7 @@ fn released_in_a_normal_mode_the_cart_and_bob_swing_at_that_modes_linear_frequen
 
 #[test]
 fn without_the_spring_the_closed_form_modes_are_the_free_cart_and_specs_pendulum() {
-    // Sanity of the closed form against SPEC's spring-less result: with k = 0 the roots
+    // Sanity of the closed form against docs/physics.md's spring-less result: with k = 0 the roots
     // are ω² = 0 (the free cart) and g (m₁ + m₂)/(m₁ l).
     let free = Parameters::default();
     let [(slow, _), (fast, _)] = normal_modes(&free);
