@@ -204,33 +204,33 @@ fn divergence_advice_fits_the_set_up_and_prints_a_rounded_time() {
 }
 
 #[test]
-fn help_documents_every_parameter_with_its_unit() {
+fn help_documents_every_parameter_with_its_own_unit() {
     let out = cli(&["simulate", "--help"]);
     assert!(out.status.success());
     let help = String::from_utf8(out.stdout).unwrap();
-    for needle in [
-        "--m1",
-        "(kg)",
-        "--l",
-        "(m)",
-        "--g",
-        "(m/s²)",
-        "--amplitude",
-        "(N)",
-        "--frequency",
-        "(Hz)",
-        "--phase",
-        "(rad)",
-        "--theta0",
-        "--thetadot0",
-        "(rad/s)",
-        "--dt",
-        "(s)",
-        "--every",
-        "--preset",
-        "seed-euler",
+    // Each named flag's own help line carries its unit, not just any line of the text.
+    for (flag, unit) in [
+        ("--m1", "(kg)"),
+        ("--l", "(m)"),
+        ("--g", "(m/s²)"),
+        ("--amplitude", "(N)"),
+        ("--frequency", "(Hz)"),
+        ("--phase", "(rad)"),
+        ("--theta0", "(rad)"),
+        ("--thetadot0", "(rad/s)"),
+        ("--dt", "(s)"),
+        ("--duration", "(s)"),
+        ("--k-spring", "(N/m)"),
+        ("--integrator", "seed-euler (Report's Euler (faithful))"),
     ] {
-        assert!(help.contains(needle), "help lacks {needle}");
+        let line = help
+            .lines()
+            .find(|line| line.trim_start().starts_with(&format!("{flag} ")))
+            .unwrap_or_else(|| panic!("no {flag} line"));
+        assert!(line.contains(unit), "{flag}: {line}");
+    }
+    for flag in ["--every", "--preset", "--print-config"] {
+        assert!(help.contains(flag), "help lacks {flag}");
     }
 }
 

@@ -78,6 +78,9 @@ fn config() -> impl Strategy<Value = Config> {
         })
 }
 
+/// Cases every run covers, however slow the machine: the same ones each time (fixed seed).
+const MIN_CASES: u64 = 2000;
+
 #[test]
 fn random_valid_configs_never_panic_and_never_yield_non_finite_samples() {
     let seconds: f64 = std::env::var("CART_PENDULUM_FUZZ_SECONDS")
@@ -92,7 +95,9 @@ fn random_valid_configs_never_panic_and_never_yield_non_finite_samples() {
     let strategy = config();
     let start = Instant::now();
     let (mut cases, mut diverged, mut samples) = (0u64, 0u64, 0u64);
-    while start.elapsed() < budget {
+    // The fixed seed makes the first MIN_CASES cases the same on every machine; the time
+    // budget adds as many more as the machine manages.
+    while cases < MIN_CASES || start.elapsed() < budget {
         let config = strategy.new_tree(&mut runner).unwrap().current();
         let mut trajectory = config
             .trajectory()
@@ -108,7 +113,8 @@ fn random_valid_configs_never_panic_and_never_yield_non_finite_samples() {
         cases += 1;
     }
     println!(
-        "fuzz: {cases} cases ({diverged} reported divergence), {samples} samples in {seconds} s"
+        "fuzz: {cases} cases (the first {MIN_CASES} from a fixed seed; {diverged} reported divergence), {samples} samples in {:.1} s",
+        start.elapsed().as_secs_f64()
     );
     assert!(cases > 0);
 }

@@ -54,13 +54,15 @@ fn experiment_3_cosine_forcing_reverses_nineteen_times() {
 
 #[test]
 fn experiment_4_heavier_bob_at_minus_60_degrees_reverses_again() {
-    assert!(reversals(&run(4, Integrator::Rk4)) >= 10);
+    // 31 in scipy's reference (tests/reference/scipy_reversals.csv).
+    assert_eq!(reversals(&run(4, Integrator::Rk4)), 31);
 }
 
 #[test]
 fn experiment_1_without_force_both_cart_and_pendulum_oscillate() {
     let samples = run(1, Integrator::Rk4);
-    assert!(reversals(&samples) >= 10);
+    // 28 in scipy's reference (tests/reference/scipy_reversals.csv).
+    assert_eq!(reversals(&samples), 28);
     let angle_reversals = count_direction_reversals(samples.iter().map(|s| s.state.qdot.y));
     assert!(angle_reversals >= 10);
     // Momentum is zero, so the centre of mass stays put: the cart stays near its start.
@@ -101,5 +103,44 @@ fn forcing_of_experiment_2_is_the_reports_two_sin_pi_t_to_the_bit() {
     for i in 0..2000 {
         let t = i as f64 * 0.01;
         assert_eq!(f.force_n(t), 2.0 * libm::sin(std::f64::consts::PI * t));
+    }
+}
+
+#[test]
+fn cos_forcing_and_a_nonzero_phase_follow_the_closed_form_at_many_times() {
+    use cart_pendulum::{Forcing, Waveform};
+    use std::f64::consts::PI;
+    for (waveform, phase_rad) in [
+        (Waveform::Cos, 0.0),
+        (Waveform::Sin, PI / 3.0),
+        (Waveform::Cos, -1.2),
+    ] {
+        let f = Forcing {
+            amplitude: 1.5,
+            frequency: 0.8,
+            phase: phase_rad,
+            waveform,
+        };
+        for i in 0..400 {
+            let t = i as f64 * 0.0173;
+            let angle = 2.0 * PI * 0.8 * t + phase_rad;
+            let expected = match waveform {
+                Waveform::Sin => 1.5 * angle.sin(),
+                Waveform::Cos => 1.5 * angle.cos(),
+            };
+            assert!(
+                (f.force_n(t) - expected).abs() < 1e-14,
+                "{waveform:?} φ = {phase_rad} at t = {t}"
+            );
+        }
+        // The cosine is the sine a quarter period later.
+        let sine = Forcing {
+            waveform: Waveform::Sin,
+            phase: phase_rad + PI / 2.0,
+            ..f
+        };
+        if waveform == Waveform::Cos {
+            assert!((f.force_n(0.37) - sine.force_n(0.37)).abs() < 1e-14);
+        }
     }
 }
