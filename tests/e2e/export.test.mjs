@@ -4,14 +4,10 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
-import { sharedBrowser, openPage } from './support/browser.mjs';
+import { sharedBrowser, openReadyPage } from './support/browser.mjs';
 import { parseGif } from './support/gif.mjs';
 
 const browser = sharedBrowser();
-
-async function ready(page) {
-  await page.waitForFunction(() => window.cartPendulum?.ready === true);
-}
 
 async function downloadOf(page, selector, timeout = 120_000) {
   const [download] = await Promise.all([page.waitForEvent('download', { timeout }), page.click(selector)]);
@@ -19,9 +15,8 @@ async function downloadOf(page, selector, timeout = 120_000) {
 }
 
 test("the CSV of experiment 2 under the report's Euler is Simulator.run's rows, f and E", async () => {
-  const page = await openPage(browser());
+  const page = await openReadyPage(browser());
   try {
-    await ready(page);
     await page.selectOption('#preset', '2');
     await page.selectOption('#integrator', 'seed-euler');
     await page.waitForFunction(() => window.cartPendulum.config().integrator === 'seed-euler');
@@ -70,9 +65,8 @@ test("the CSV of experiment 2 under the report's Euler is Simulator.run's rows, 
 });
 
 test('the GIF decodes with a frame every 0.1 s of the run, delay 5 and an endless loop', async () => {
-  const page = await openPage(browser());
+  const page = await openReadyPage(browser());
   try {
-    await ready(page);
     assert.equal(await page.locator('#export-gif').textContent(), 'Animation as GIF');
     const downloading = page.waitForEvent('download', { timeout: 120_000 });
     await page.click('#export-gif');
@@ -110,9 +104,8 @@ test('the GIF decodes with a frame every 0.1 s of the run, delay 5 and an endles
 });
 
 test('the GIF encoder is not loaded until asked for, and Cancel stops an export', async () => {
-  const page = await openPage(browser());
+  const page = await openReadyPage(browser());
   try {
-    await ready(page);
     const before = page.requestedUrls.map((u) => new URL(u).pathname);
     assert.ok(!before.some((p) => p.includes('gif')), before.join(', '));
     let downloaded = false;
@@ -134,9 +127,8 @@ test('the GIF encoder is not loaded until asked for, and Cancel stops an export'
 });
 
 test('the plots export as one PNG with every plot and its caption', async () => {
-  const page = await openPage(browser());
+  const page = await openReadyPage(browser());
   try {
-    await ready(page);
     const { name, bytes } = await downloadOf(page, '#export-png');
     assert.equal(name, 'cart-pendulum-plots.png');
     assert.deepEqual([...bytes.subarray(0, 8)], [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);

@@ -2,13 +2,9 @@
 // reachable by keyboard, and the scene canvas is sized for the screen's pixel ratio.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { sharedBrowser, openPage, BASE_URL } from './support/browser.mjs';
+import { sharedBrowser, openReadyPage } from './support/browser.mjs';
 
 const browser = sharedBrowser();
-
-async function ready(page) {
-  await page.waitForFunction(() => window.cartPendulum?.ready === true);
-}
 
 // Every control the brief names, with the label text a person sees.
 const LABELS = {
@@ -28,9 +24,8 @@ const LABELS = {
 };
 
 test('the page loads with no console error, no failed request, and its favicon, wasm and uPlot', async () => {
-  const page = await openPage(browser());
+  const page = await openReadyPage(browser());
   try {
-    await ready(page);
     // One animation frame later the first scene is on screen.
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
     assert.deepEqual(page.consoleErrors, []);
@@ -56,9 +51,8 @@ test('the page loads with no console error, no failed request, and its favicon, 
 });
 
 test('the page opens on experiment 2 under RK4 with the report values in the controls', async () => {
-  const page = await openPage(browser());
+  const page = await openReadyPage(browser());
   try {
-    await ready(page);
     assert.equal(await page.locator('#preset').inputValue(), '2');
     assert.equal(
       await page.locator('#preset option:checked').textContent(),
@@ -84,9 +78,8 @@ test('the page opens on experiment 2 under RK4 with the report values in the con
 });
 
 test('every control has a visible label with its unit, and the plots name their axes with units', async () => {
-  const page = await openPage(browser());
+  const page = await openReadyPage(browser());
   try {
-    await ready(page);
     for (const [id, text] of Object.entries(LABELS)) {
       const label = page.locator(`label[for="${id}"]`);
       assert.equal((await label.textContent()).trim(), text, `label of #${id}`);
@@ -118,9 +111,8 @@ test('every control has a visible label with its unit, and the plots name their 
 });
 
 test('Tab reaches every control, and a focused slider moves with the arrow keys', async () => {
-  const page = await openPage(browser());
+  const page = await openReadyPage(browser());
   try {
-    await ready(page);
     const wanted = new Set([
       'preset', 'play', 'reset', 'step', 'speed', 'scrubber',
       'm1', 'm1-number', 'm2', 'm2-number', 'l', 'l-number', 'g', 'g-number',
@@ -151,10 +143,11 @@ test('Tab reaches every control, and a focused slider moves with the arrow keys'
 });
 
 test('on a 2× screen the scene canvas backing store is its CSS size times devicePixelRatio', async () => {
-  const page = await browser().newPage({ deviceScaleFactor: 2, viewport: { width: 1400, height: 900 } });
+  const page = await openReadyPage(browser(), '', {
+    deviceScaleFactor: 2,
+    viewport: { width: 1400, height: 900 },
+  });
   try {
-    await page.goto(BASE_URL);
-    await ready(page);
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
     const size = await page.evaluate(() => {
       const c = document.getElementById('scene');

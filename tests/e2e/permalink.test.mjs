@@ -2,13 +2,9 @@
 // the state exactly; a bad field falls back to its default with a note naming it and why.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { sharedBrowser, openPage } from './support/browser.mjs';
+import { sharedBrowser, openReadyPage } from './support/browser.mjs';
 
 const browser = sharedBrowser();
-
-async function ready(page) {
-  await page.waitForFunction(() => window.cartPendulum?.ready === true);
-}
 
 // Every config field at a value that is not its default; some need all 17 digits.
 const STATE = {
@@ -67,9 +63,8 @@ async function checkControls(page, state) {
 }
 
 test('a link with every field opens that exact state, and the URL follows edits', async () => {
-  const page = await openPage(browser(), query(STATE));
+  const page = await openReadyPage(browser(), query(STATE));
   try {
-    await ready(page);
     assert.deepEqual(await page.evaluate(() => window.cartPendulum.config()), STATE);
     const controlled = await checkControls(page, STATE);
     assert.ok(controlled.length >= 13, `controls checked: ${controlled}`);
@@ -87,9 +82,8 @@ test('a link with every field opens that exact state, and the URL follows edits'
     const edited = await page.evaluate(() => window.cartPendulum.config());
     const link = page.url();
 
-    const fresh = await openPage(browser(), link);
+    const fresh = await openReadyPage(browser(), link);
     try {
-      await ready(fresh);
       assert.deepEqual(await fresh.evaluate(() => window.cartPendulum.config()), edited);
       await checkControls(fresh, edited);
       const a = await page.evaluate(() => Array.from(window.cartPendulum.rows()));
@@ -108,9 +102,8 @@ test('a link with every field opens that exact state, and the URL follows edits'
 
 test('a bad link opens with defaults for its bad fields and a note naming each', async () => {
   const evil = encodeURIComponent('<img src=x onerror="window.pwned=1">');
-  const page = await openPage(browser(), `?m2=-1&dt=abc&bogus=1&l=0.8&${evil}=2&integrator=warp`);
+  const page = await openReadyPage(browser(), `?m2=-1&dt=abc&bogus=1&l=0.8&${evil}=2&integrator=warp`);
   try {
-    await ready(page);
     const note = page.locator('#permalink-note');
     assert.equal(await note.isVisible(), true);
     assert.equal(await note.getAttribute('role'), 'status');
@@ -142,9 +135,8 @@ test('a bad link opens with defaults for its bad fields and a note naming each',
 });
 
 test('fields fine alone but too many samples together drop the one the core names', async () => {
-  const page = await openPage(browser(), '?dt=0.00001&duration=600');
+  const page = await openReadyPage(browser(), '?dt=0.00001&duration=600');
   try {
-    await ready(page);
     const text = (await page.locator('#permalink-note-list li').allTextContents()).join('\n');
     assert.match(text, /duration|dt/);
     const config = await page.evaluate(() => window.cartPendulum.config());
@@ -157,10 +149,8 @@ test('fields fine alone but too many samples together drop the one the core name
 
 test('"Copy link" puts the current link on the clipboard and says so', async () => {
   const context = await browser().newContext({ permissions: ['clipboard-read', 'clipboard-write'] });
-  const page = await context.newPage();
+  const page = await openReadyPage(context, '?m2=0.9');
   try {
-    await page.goto(new URL('?m2=0.9', process.env.CART_PENDULUM_URL).href);
-    await ready(page);
     await page.focus('#copy-link');
     await page.keyboard.press('Enter');
     await page.waitForFunction(() => document.getElementById('copy-link-status').textContent === 'Link copied');
@@ -173,9 +163,8 @@ test('"Copy link" puts the current link on the clipboard and says so', async () 
 });
 
 test("compare mode's run B is in the link too, and its CSV is run B's rows", async () => {
-  const page = await openPage(browser(), '?m2=0.5&compare=1&B.m2=1&B.waveform=cos&B.dt=oops&B.nope=3');
+  const page = await openReadyPage(browser(), '?m2=0.5&compare=1&B.m2=1&B.waveform=cos&B.dt=oops&B.nope=3');
   try {
-    await ready(page);
     const compare = await page.evaluate(() => window.cartPendulum.teaching?.compare?.() ?? null);
     const b = compare ?? (await page.evaluate(() => null));
     assert.ok(b, 'the page exposes compare mode to tests');
@@ -190,9 +179,8 @@ test("compare mode's run B is in the link too, and its CSV is run B's rows", asy
       return p.get('compare') === '1' && p.get('B.m2') === '1' && p.get('B.waveform') === 'cos' && p.get('m2') === '0.5';
     });
     // The link reopens the same pair of runs.
-    const fresh = await openPage(browser(), page.url());
+    const fresh = await openReadyPage(browser(), page.url());
     try {
-      await ready(fresh);
       const again = await fresh.evaluate(() => window.cartPendulum.teaching.compare());
       assert.deepEqual(again.overrides, b.overrides);
       assert.deepEqual(again.config, b.config);

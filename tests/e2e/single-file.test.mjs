@@ -7,7 +7,7 @@ import { copyFile, mkdtemp, readFile, rm } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
-import { launch, openPage } from './support/browser.mjs';
+import { launch, openReadyPage } from './support/browser.mjs';
 import { parseGif } from './support/gif.mjs';
 
 const BUILT = fileURLToPath(new URL('../../dist/cart-pendulum.html', import.meta.url));
@@ -27,10 +27,6 @@ after(async () => {
   if (dir) await rm(dir, { recursive: true, force: true });
 });
 
-async function ready(page) {
-  await page.waitForFunction(() => window.cartPendulum?.ready === true);
-}
-
 function assertStaysInside(page) {
   const outside = page.requestedUrls.filter((u) => !/^(file|data|blob):/.test(u));
   assert.deepEqual(outside, [], 'requests that left the file');
@@ -42,9 +38,8 @@ test('the single file runs from file:// with plots and scene, and no request lea
   const html = await readFile(BUILT, 'utf8');
   assert.ok(!/<script[^>]+src=/.test(html), 'no external script');
   assert.ok(!/<link[^>]+rel="stylesheet"/.test(html), 'no external stylesheet');
-  const page = await openPage(browser, fileUrl);
+  const page = await openReadyPage(browser, fileUrl);
   try {
-    await ready(page);
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r())));
     assert.equal(await page.evaluate(() => window.cartPendulum.rows().length), 20001 * 5);
     assert.equal(await page.evaluate(() => window.cartPendulum.config().integrator), 'rk4');
@@ -73,9 +68,8 @@ test('the single file runs from file:// with plots and scene, and no request lea
 });
 
 test('the single file exports CSV and a GIF and reads permalinks, all offline', async () => {
-  const page = await openPage(browser, `${fileUrl}?m2=-1&theta0=-1.0471975511965976&bogus=1`);
+  const page = await openReadyPage(browser, `${fileUrl}?m2=-1&theta0=-1.0471975511965976&bogus=1`);
   try {
-    await ready(page);
     const items = (await page.locator('#permalink-note-list li').allTextContents()).join('\n');
     assert.match(items, /^m2: /m);
     assert.match(items, /unknown field “bogus”/);

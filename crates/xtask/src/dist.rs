@@ -99,20 +99,21 @@ fn build_wasm(b: &Build) -> Result<()> {
         println!("note: crates/cart-pendulum-wasm does not exist yet; skipping the wasm build");
         return Ok(());
     }
-    wasm_pack(b.repo, &b.repo.wasm_crate(), "web", &b.out.join("pkg"))
+    wasm_pack(b.repo, &b.repo.wasm_crate(), &b.out.join("pkg"))
 }
 
 fn build_gif_wasm(b: &Build) -> Result<()> {
-    wasm_pack(b.repo, &b.repo.gif_crate(), "web", &b.out.join("pkg-gif"))
+    wasm_pack(b.repo, &b.repo.gif_crate(), &b.out.join("pkg-gif"))
 }
 
-/// `wasm-pack build` of `krate` for `target` (`web`, `no-modules`) into `out_dir`.
-fn wasm_pack(repo: &Repo, krate: &Path, target: &str, out_dir: &Path) -> Result<()> {
+/// `wasm-pack build --target web` of `krate` into `out_dir`: ES-module glue, which both the
+/// served page and the single file's bundle import.
+fn wasm_pack(repo: &Repo, krate: &Path, out_dir: &Path) -> Result<()> {
     cmd::run(
         Command::new("wasm-pack")
             .args(["build"])
             .arg(krate)
-            .args(["--target", target, "--release", "--out-dir"])
+            .args(["--target", "web", "--release", "--out-dir"])
             .arg(out_dir)
             .args(["--no-typescript", "--no-pack", "--no-gitignore"])
             // Debian's wasm-opt is too old for current rustc output, and without one
@@ -136,20 +137,8 @@ fn build_single_file(b: &Build) -> Result<()> {
         println!("note: no wasm crate, so no single file");
         return Ok(());
     }
-    // The no-modules glue defines a global instead of being an ES module, so it can be
-    // inlined as a classic script; cargo reuses the release build of `build_wasm`.
-    let pkg = b.repo.root.join("target/single-file/pkg");
-    remove_dir(&pkg)?;
-    wasm_pack(b.repo, &b.repo.wasm_crate(), "no-modules", &pkg)?;
-    let html = single_file::build(&single_file::Inputs {
-        site: &b.out,
-        uplot_iife: &b
-            .repo
-            .root
-            .join("node_modules/uplot/dist/uPlot.iife.min.js"),
-        no_modules_glue: &pkg.join("cart_pendulum_wasm.js"),
-        no_modules_wasm: &pkg.join("cart_pendulum_wasm_bg.wasm"),
-    })?;
+    let scratch = b.repo.root.join("target/xtask/single-file");
+    let html = single_file::build(b.repo, &b.out, &scratch)?;
     let path = b.out.join(SINGLE_FILE);
     fs::write(&path, &html).with_context(|| format!("writing {}", path.display()))?;
     println!(

@@ -31,16 +31,8 @@ const STEPS: &[Step] = &[
     ("e2e tests (node --test, headless Chromium)", e2e),
 ];
 
-/// Chromium flags for a root user on a machine without a display or outside network.
-const CHROMIUM_ARGS: &[&str] = &[
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-];
+/// The Chromium flags every browser run uses, kept once for the e2e tests, the bench and here.
+const CHROMIUM_FLAGS: &str = "tests/chromium-flags.json";
 
 /// Per-test limit for e2e tests: generous for a page run on 2 cores, finite for a hang.
 const E2E_TEST_TIMEOUT: &str = "--test-timeout=180000";
@@ -166,17 +158,28 @@ fn locked_version(repo: &Repo, package: &str) -> Option<String> {
     None
 }
 
+/// Writes the ChromeDriver capabilities for wasm-bindgen-test-runner: Debian's Chromium,
+/// headless, with the flags of [`CHROMIUM_FLAGS`].
 fn webdriver_json(repo: &Repo) -> Result<PathBuf> {
-    let args: Vec<String> = CHROMIUM_ARGS.iter().map(|a| format!("\"{a}\"")).collect();
-    let json = format!(
-        "{{\n  \"goog:chromeOptions\": {{\n    \"binary\": \"{}\",\n    \"args\": [{}]\n  }}\n}}\n",
-        tools::CHROMIUM,
-        args.join(", ")
-    );
+    let flags_path = repo.root.join(CHROMIUM_FLAGS);
+    let text = fs::read_to_string(&flags_path)
+        .with_context(|| format!("reading {}", flags_path.display()))?;
+    let flags: serde_json::Value =
+        serde_json::from_str(&text).with_context(|| format!("parsing {}", flags_path.display()))?;
+    let Some(shared) = flags["args"].as_array() else {
+        bail!("{} has no \"args\" list", flags_path.display());
+    };
+    // Playwright adds --headless by itself; ChromeDriver needs to be told.
+    let mut args = vec![serde_json::Value::from("--headless")];
+    args.extend(shared.iter().cloned());
+    let capabilities = serde_json::json!({
+        "goog:chromeOptions": { "binary": tools::CHROMIUM, "args": args }
+    });
     let dir = repo.root.join("target/xtask");
     fs::create_dir_all(&dir)?;
     let path = dir.join("webdriver.json");
-    fs::write(&path, json).with_context(|| format!("writing {}", path.display()))?;
+    fs::write(&path, serde_json::to_string_pretty(&capabilities)?)
+        .with_context(|| format!("writing {}", path.display()))?;
     Ok(path)
 }
 

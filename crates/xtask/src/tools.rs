@@ -156,6 +156,7 @@ fn mtime(path: &Path) -> Option<SystemTime> {
 /// Files the later steps read from node_modules; any missing one means a broken install.
 const NPM_FILES: &[&str] = &[
     "node_modules/.bin/wasm-opt",
+    "node_modules/.bin/esbuild",
     "node_modules/uplot/dist/uPlot.esm.js",
     "node_modules/uplot/dist/uPlot.min.css",
     "node_modules/playwright-core/package.json",
@@ -177,7 +178,8 @@ fn ensure_npm_packages(repo: &Repo) -> Result<()> {
     let Some(reason) = reason else { return Ok(()) };
     println!(
         "installing npm packages with npm ci ({reason}; uPlot is vendored into dist/, \
-         binaryen's wasm-opt optimises the wasm, playwright-core drives the e2e tests)"
+         binaryen's wasm-opt optimises the wasm, esbuild bundles the single-file page, \
+         playwright-core drives the e2e tests)"
     );
     cmd::run(Command::new("npm").arg("ci").current_dir(&repo.root))
 }

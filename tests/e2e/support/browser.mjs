@@ -23,13 +23,14 @@ function isFavicon(url) {
 }
 
 /**
- * Opens `path` (relative to BASE_URL) in a new page and returns the page, with
- * `page.consoleErrors` (console errors, uncaught exceptions, failed requests and
- * HTTP error responses, as strings), `page.requestedUrls` (every request URL, in
+ * Opens `path` (relative to BASE_URL, or an absolute URL such as a file:// page) in a new
+ * page of `target` (a browser or a context; `pageOptions` go to its `newPage`) and returns
+ * the page, with `page.consoleErrors` (console errors, uncaught exceptions, failed requests
+ * and HTTP error responses, as strings), `page.requestedUrls` (every request URL, in
  * order) and `page.mainResponse` (the navigation's response, for status and headers).
  */
-export async function openPage(browser, path = '') {
-  const page = await browser.newPage();
+export async function openPage(target, path = '', pageOptions = undefined) {
+  const page = await target.newPage(pageOptions);
   page.consoleErrors = [];
   page.requestedUrls = [];
   // Listeners go on before navigation so errors during load are not missed.
@@ -73,8 +74,8 @@ export function sharedBrowser() {
 }
 
 /** `openPage`, then waits until the page's app has started (its test hook is ready). */
-export async function openReadyPage(target, path = '') {
-  const page = await openPage(target, path);
+export async function openReadyPage(target, path = '', pageOptions = undefined) {
+  const page = await openPage(target, path, pageOptions);
   await page.waitForFunction(() => window.cartPendulum?.ready === true);
   return page;
 }
