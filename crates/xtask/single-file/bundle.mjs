@@ -80,6 +80,8 @@ await esbuild.build({
   banner: { js: "'use strict';" },
   // θ, ω, … stay readable in the file rather than becoming \u escapes.
   charset: 'utf8',
+  // The served page is the readable one; minified, this file is 253 KB instead of 401 KB
+  // (110 KB gzipped instead of 130 KB), and licence comments are kept at its end.
   minify: true,
   logLevel: 'warning',
 });
