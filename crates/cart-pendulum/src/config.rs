@@ -192,9 +192,7 @@ impl EnergyAllowance {
 }
 
 impl Trajectory {
-    /// A trajectory of a config whose fields the caller has validated (its sample count may
-    /// exceed [`MAX_SAMPLES`]: nothing is stored).
-    pub(crate) fn new(config: &Config) -> Self {
+    fn new(config: &Config) -> Self {
         // `trajectory()` validated the whole config, parameters included.
         let model = CartPendulum::new_unchecked(config.params);
         let adaptive = (config.integrator == Integrator::Dopri5).then(|| {

@@ -149,3 +149,17 @@ fn the_lab_refuses_a_bad_set_up_with_the_fields_error_but_ignores_the_configs_ow
     assert!(long.validate().is_err());
     assert!(ConvergenceLab::new(&long).is_ok());
 }
+
+#[test]
+fn a_run_shorter_than_half_a_lab_step_is_reported_too_short_not_as_a_zero_error() {
+    let config = Config {
+        duration: 0.04,
+        ..Config::default()
+    };
+    let lab = ConvergenceLab::new(&config).unwrap();
+    assert_eq!(lab.point(Integrator::Rk4, 0).outcome, Outcome::TooShort);
+    assert!(matches!(
+        lab.point(Integrator::Rk4, 1).outcome,
+        Outcome::Finished { .. }
+    ));
+}

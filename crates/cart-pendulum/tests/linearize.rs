@@ -273,7 +273,7 @@ struct Reference {
 }
 
 fn references() -> Vec<Reference> {
-    let text = include_str!("reference/linearize_scipy.csv");
+    let text = include_str!("../../../tests/reference/linearize_scipy.csv");
     let mut lines = text.lines().filter(|l| !l.starts_with('#'));
     let header = lines.next().unwrap();
     assert!(header.starts_with("case,about,m1"));

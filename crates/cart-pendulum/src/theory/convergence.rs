@@ -1,7 +1,7 @@
 //! The convergence lab: each fixed-step integrator's error at the end of the run, against
 //! Dormand–Prince at `rtol = 1e-12`, over Δt from 0.1 s to 0.1 ms, and the fitted order.
 
-use crate::config::{Config, Trajectory};
+use crate::config::Config;
 use crate::dynamics::CartPendulum;
 use crate::error::ConfigError;
 use crate::integrate::{Dopri5, Dopri5Tolerances, Integrator};
@@ -64,6 +64,8 @@ pub enum Outcome {
     },
     /// The reference itself failed (its step size collapsed): nothing to compare against.
     NoReference,
+    /// The run is shorter than half this Δt: no step to take.
+    TooShort,
 }
 
 /// One point of the lab.
@@ -120,10 +122,10 @@ pub struct ConvergenceLab {
 }
 
 impl ConvergenceLab {
-    /// Validates every field of `config` (its own Δt, integrator and sample count do not
-    /// matter: the lab sets them) and integrates the reference.
+    /// Validates every field of `config` (without the stored-sample cap: the lab stores no
+    /// run; its own Δt and integrator are replaced by the lab's) and integrates the reference.
     pub fn new(config: &Config) -> Result<Self, ConfigError> {
-        crate::fields::validate_group(config, None)?;
+        config.validate_fields()?;
         let model = CartPendulum::new(config.params)?;
         let mut lab = ConvergenceLab {
             config: *config,
@@ -187,7 +189,15 @@ impl ConvergenceLab {
             ..self.config
         };
         let end_s = self.end_s(dt_s);
-        let mut trajectory = Trajectory::new(&config);
+        let Ok(mut trajectory) = config.stream() else {
+            // Every other field was validated in `new`: only the step count can be short.
+            return ConvergencePoint {
+                integrator,
+                dt_s,
+                end_s,
+                outcome: Outcome::TooShort,
+            };
+        };
         let last = (&mut trajectory).last();
         let outcome = match (trajectory.diverged_at(), last, self.reference[dt_index]) {
             (Some(at_s), _, _) => Outcome::Diverged { at_s },

@@ -1,4 +1,4 @@
-"""Reference values for tests/linearize.rs: A, B and the eigenvalues of the linearised
+"""Reference values for crates/cart-pendulum/tests/linearize.rs: A, B and the eigenvalues of the linearised
 cart-pendulum, built from SPEC.md's formulas in numpy and solved by LAPACK (scipy).
 
 Run from this directory: `python3 linearize_scipy.py > linearize_scipy.csv`.
