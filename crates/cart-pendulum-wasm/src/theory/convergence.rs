@@ -1,0 +1,131 @@
+//! `convergence(config)`: the convergence lab, each run timed in the browser.
+
+use crate::input::{config_error, parse_config};
+use crate::output::to_js;
+use cart_pendulum::convergence::{
+    ConvergenceLab, Outcome, CONVERGENCE_DT_S, CONVERGENCE_INTEGRATORS,
+};
+use js_sys::{Function, Reflect};
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+
+/// `performance.now()` (ms) where there is one (window and workers), else `Date.now()`.
+fn now_ms() -> f64 {
+    let performance = Reflect::get(&js_sys::global(), &JsValue::from_str("performance")).ok();
+    performance
+        .and_then(|p| {
+            let now = Reflect::get(&p, &JsValue::from_str("now")).ok()?;
+            now.dyn_ref::<Function>()?.call0(&p).ok()?.as_f64()
+        })
+        .unwrap_or_else(js_sys::Date::now)
+}
+
+#[derive(Serialize)]
+struct Row {
+    integrator: &'static str,
+    dt: f64,
+    end: f64,
+    /// `finished`, `diverged`, `no_reference` or `too_short`.
+    outcome: &'static str,
+    error_x: Option<f64>,
+    error_theta: Option<f64>,
+    error_xdot: Option<f64>,
+    error_thetadot: Option<f64>,
+    /// The largest of the four, the error the slope is fitted to.
+    error_state: Option<f64>,
+    energy_error: Option<f64>,
+    diverged_at: Option<f64>,
+    ms: f64,
+}
+
+#[derive(Serialize)]
+struct Slope {
+    integrator: &'static str,
+    slope: Option<f64>,
+    energy_slope: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct View {
+    reference: &'static str,
+    rows: Vec<Row>,
+    slopes: Vec<Slope>,
+}
+
+/// The convergence lab for `config` (its own `dt` and `integrator` are replaced; no
+/// stored-sample cap): `{ reference, rows: [{ integrator, dt, end, outcome, error_x,
+/// error_theta, error_xdot, error_thetadot, error_state, energy_error, diverged_at, ms }],
+/// slopes: [{ integrator, slope, energy_slope }] }`. Errors are the end-of-run gaps to
+/// Dormand–Prince at rtol 1e-12 (m, rad, m/s, rad/s; energy in J) and `null` unless
+/// `outcome` is `"finished"`; a diverged run has `outcome: "diverged"` and `diverged_at`
+/// (s). `ms` is the run's wall time. A slope is `null` with fewer than 3 points in the
+/// asymptotic range.
+#[wasm_bindgen]
+pub fn convergence(
+    #[wasm_bindgen(unchecked_param_type = "object | undefined")] config: JsValue,
+) -> Result<JsValue, JsValue> {
+    let config = parse_config(&config)?;
+    let lab = ConvergenceLab::new(&config).map_err(config_error)?;
+    let mut points = Vec::with_capacity(CONVERGENCE_INTEGRATORS.len() * CONVERGENCE_DT_S.len());
+    let mut rows = Vec::with_capacity(points.capacity());
+    for integrator in CONVERGENCE_INTEGRATORS {
+        for i in 0..CONVERGENCE_DT_S.len() {
+            let start = now_ms();
+            let point = lab.point(integrator, i);
+            let ms = now_ms() - start;
+            let (outcome, errors, diverged_at) = match point.outcome {
+                Outcome::Finished {
+                    error_x_m,
+                    error_theta_rad,
+                    error_xdot_mps,
+                    error_thetadot_rad_s,
+                    energy_error_j,
+                } => (
+                    "finished",
+                    Some([
+                        error_x_m,
+                        error_theta_rad,
+                        error_xdot_mps,
+                        error_thetadot_rad_s,
+                        energy_error_j,
+                    ]),
+                    None,
+                ),
+                Outcome::Diverged { at_s } => ("diverged", None, Some(at_s)),
+                Outcome::NoReference => ("no_reference", None, None),
+                Outcome::TooShort => ("too_short", None, None),
+            };
+            let error = |k: usize| errors.map(|e| e[k]);
+            rows.push(Row {
+                integrator: integrator.name(),
+                dt: point.dt_s,
+                end: point.end_s,
+                outcome,
+                error_x: error(0),
+                error_theta: error(1),
+                error_xdot: error(2),
+                error_thetadot: error(3),
+                error_state: point.state_error(),
+                energy_error: error(4),
+                diverged_at,
+                ms,
+            });
+            points.push(point);
+        }
+    }
+    let slopes = lab
+        .slopes(&points)
+        .iter()
+        .map(|s| Slope {
+            integrator: s.integrator.name(),
+            slope: s.state,
+            energy_slope: s.energy,
+        })
+        .collect();
+    Ok(to_js(&View {
+        reference: "dopri5 at rtol = atol = 1e-12",
+        rows,
+        slopes,
+    }))
+}
