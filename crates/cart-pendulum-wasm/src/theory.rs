@@ -13,8 +13,8 @@ pub use convergence::convergence;
 use crate::input::{config_error, field_error, parse_config};
 use crate::output::to_js;
 use cart_pendulum::{
-    AmplitudeRow, CartPendulum, Config, EquationTerms, Equilibrium, LinearDifference,
-    LinearResponse, Linearization, NewtonForces, Sample, Stroboscope, AMPLITUDE_DEMO_THETA0_RAD,
+    CartPendulum, Config, EquationTerms, Equilibrium, LinearDifference, LinearResponse,
+    Linearization, NewtonForces, PeriodMeter, Sample, Stroboscope,
 };
 use js_sys::{Float64Array, Reflect};
 use serde::Serialize;
@@ -69,22 +69,18 @@ fn set(object: &JsValue, key: &str, value: &JsValue) {
 #[derive(Serialize)]
 struct LinearizationView {
     equilibrium: &'static str,
-    theta_eq: f64,
     eigenvalues: [[f64; 2]; 4],
     frequencies: Vec<f64>,
     periods: Vec<f64>,
-    natural_frequencies: Vec<f64>,
     damping_ratios: Vec<f64>,
     unstable: Option<f64>,
-    characteristic: [f64; 5],
 }
 
 /// The linearisation of `config`'s system about `about` (`"down"`: θ = 0, `"up"`: θ = π):
-/// `{ equilibrium, theta_eq, a: Float64Array(16) row-major, b: Float64Array(4),
-/// eigenvalues: [[re, im] ×4] sorted by real part then imaginary part, frequencies (rad/s,
-/// Im λ of each oscillatory mode, slowest first), periods (s), natural_frequencies (|λ|),
-/// damping_ratios, unstable (the largest positive real part, 1/s, or null),
-/// characteristic: det(λ² M₀ + λ D + K) as [λ⁴ … 1] }`. State `(x, θ − θ_eq, ẋ, θ̇)`.
+/// `{ equilibrium, a: Float64Array(16) row-major, b: Float64Array(4), eigenvalues:
+/// [[re, im] ×4] sorted by real part then imaginary part, frequencies (rad/s, Im λ of each
+/// oscillatory mode, slowest first), periods (s), damping_ratios (ζ = −Re λ/|λ|), unstable
+/// (the largest positive real part, 1/s, or null) }`. State `(x, θ − θ_eq, ẋ, θ̇)`.
 #[wasm_bindgen]
 pub fn linearize(
     #[wasm_bindgen(unchecked_param_type = "object | undefined")] config: JsValue,
@@ -97,14 +93,11 @@ pub fn linearize(
     let modes: Vec<_> = lin.modes().collect();
     let view = LinearizationView {
         equilibrium: equilibrium.name(),
-        theta_eq: equilibrium.theta_rad(),
         eigenvalues: lin.eigenvalues.map(|z| [z.re, z.im]),
         frequencies: modes.iter().map(|m| m.omega_rad_s).collect(),
         periods: modes.iter().map(|m| m.period_s).collect(),
-        natural_frequencies: modes.iter().map(|m| m.natural_omega_rad_s).collect(),
         damping_ratios: modes.iter().map(|m| m.damping_ratio).collect(),
         unstable: lin.unstable_eigenvalue(),
-        characteristic: lin.characteristic,
     };
     let out = to_js(&view);
     set(&out, "a", &Float64Array::from(&lin.a_row_major()[..]));
@@ -112,41 +105,26 @@ pub fn linearize(
     Ok(out)
 }
 
-/// The largest gaps between the run and its linear model, and where they occur.
 #[derive(Serialize)]
-struct DifferenceView {
-    theta0: Option<f64>,
+struct LinearResponseView {
+    diverged_at: Option<f64>,
     period: Option<f64>,
     linear_period: Option<f64>,
-    diverged_at: Option<f64>,
     max_dx: f64,
     max_dx_at: f64,
     max_dtheta: f64,
     max_dtheta_at: f64,
-    samples: usize,
-}
-
-impl DifferenceView {
-    fn new(d: LinearDifference) -> Self {
-        DifferenceView {
-            theta0: None,
-            period: None,
-            linear_period: None,
-            diverged_at: None,
-            max_dx: d.max_dx_m,
-            max_dx_at: d.max_dx_at_s,
-            max_dtheta: d.max_dtheta_rad,
-            max_dtheta_at: d.max_dtheta_at_s,
-            samples: d.samples,
-        }
-    }
+    // A count as a float: serialising a u64 would link integer formatting for its error path.
+    samples: f64,
 }
 
 /// The linearised model about `about` run on `config`'s grid with its forcing and initial
-/// state: `{ rows: Float64Array [t, x, θ, ẋ, θ̇ …], diverged_at (s or null), max_dx (m),
-/// max_dx_at (s), max_dtheta (rad), max_dtheta_at (s), samples }`, the maxima being the
-/// largest gaps to the nonlinear run of the same config over the samples both have
-/// (`theta0`, `period`, `linear_period` are null here; see [`amplitude_demo`]).
+/// state, beside the nonlinear run of the same config: `{ rows: Float64Array [t, x, θ, ẋ,
+/// θ̇ …], diverged_at (s or null), period, linear_period (s or null: the mean spacing of
+/// upward crossings of θ = θ_eq in each run, null before two), max_dx (m), max_dx_at (s),
+/// max_dtheta (rad), max_dtheta_at (s), samples }`, the maxima being the largest gaps
+/// between the two runs over the samples both have. The page's 5°/20°/60°/90° demonstration
+/// is this call with `theta0` set.
 #[wasm_bindgen(js_name = linearResponse)]
 pub fn linear_response(
     #[wasm_bindgen(unchecked_param_type = "object | undefined")] config: JsValue,
@@ -157,42 +135,29 @@ pub fn linear_response(
     let mut linear = LinearResponse::new(&config, equilibrium).map_err(config_error)?;
     let mut rows = buffer(config.steps() + 1, STATE_ROW)?;
     let mut difference = LinearDifference::default();
+    let (mut period, mut linear_period) = (PeriodMeter::default(), PeriodMeter::default());
+    let theta_eq = equilibrium.theta_rad();
     let mut nonlinear = config.trajectory().map_err(config_error)?;
     for l in &mut linear {
         rows.extend_from_slice(&l.to_row());
+        linear_period.push(l.t, l.state.q.y - theta_eq);
         if let Some(n) = nonlinear.next() {
+            period.push(n.t, n.state.q.y - theta_eq);
             difference.push(&n, &l);
         }
     }
-    let out = to_js(&DifferenceView {
+    let out = to_js(&LinearResponseView {
         diverged_at: linear.diverged_at(),
-        ..DifferenceView::new(difference)
+        period: period.period_s(),
+        linear_period: linear_period.period_s(),
+        max_dx: difference.max_dx_m,
+        max_dx_at: difference.max_dx_at_s,
+        max_dtheta: difference.max_dtheta_rad,
+        max_dtheta_at: difference.max_dtheta_at_s,
+        samples: difference.samples as f64,
     });
     set(&out, "rows", &Float64Array::from(&rows[..]));
     Ok(out)
-}
-
-/// The page's amplitude demonstration: `config` released from θ₀ = 5°, 20°, 60°, 90°
-/// (everything else as given) beside its linearisation about θ = 0:
-/// `[{ theta0 (rad), period (s or null), linear_period (s or null), max_dx, max_dx_at,
-/// max_dtheta, max_dtheta_at, samples, diverged_at: null }]`, periods measured from upward
-/// crossings of θ = 0.
-#[wasm_bindgen(js_name = amplitudeDemo)]
-pub fn amplitude_demo(
-    #[wasm_bindgen(unchecked_param_type = "object | undefined")] config: JsValue,
-) -> Result<JsValue, JsValue> {
-    let (config, _) = model_of(&config)?;
-    let mut rows = Vec::with_capacity(AMPLITUDE_DEMO_THETA0_RAD.len());
-    for theta0 in AMPLITUDE_DEMO_THETA0_RAD {
-        let row = AmplitudeRow::of(&config, theta0).map_err(config_error)?;
-        rows.push(DifferenceView {
-            theta0: Some(row.theta0_rad),
-            period: row.period_s,
-            linear_period: row.linear_period_s,
-            ..DifferenceView::new(row.difference)
-        });
-    }
-    Ok(to_js(&rows))
 }
 
 /// Runs `config` and writes `width` numbers per sample from `row(model, sample, f)`.

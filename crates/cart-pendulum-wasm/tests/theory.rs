@@ -8,8 +8,8 @@ use cart_pendulum::{
     LinearResponse, Linearization, NewtonForces, Stroboscope, AMPLITUDE_DEMO_THETA0_RAD,
 };
 use cart_pendulum_wasm::{
-    amplitude_demo, convergence, equation_terms, linear_response, linearize, newton_forces,
-    stroboscope, NEWTON_ROW, STATE_ROW, TERMS_ROW,
+    convergence, equation_terms, linear_response, linearize, newton_forces, stroboscope,
+    NEWTON_ROW, STATE_ROW, TERMS_ROW,
 };
 use js_sys::{Array, Float64Array, Object, Reflect};
 use wasm_bindgen::{JsCast, JsValue};
@@ -164,8 +164,7 @@ fn the_linear_response_and_its_largest_difference_equal_the_cores() {
 }
 
 #[wasm_bindgen_test]
-fn the_amplitude_demo_gives_the_cores_rows_for_5_20_60_and_90_degrees() {
-    let js = obj(&[("amplitude", 0.0.into()), ("duration", 10.0.into())]);
+fn the_linear_response_from_5_20_60_and_90_degrees_gives_the_cores_periods_and_gaps() {
     let config = Config {
         forcing: Forcing {
             amplitude: 0.0,
@@ -174,14 +173,18 @@ fn the_amplitude_demo_gives_the_cores_rows_for_5_20_60_and_90_degrees() {
         duration: 10.0,
         ..Config::default()
     };
-    let rows: Vec<JsValue> = Array::from(&amplitude_demo(js).unwrap()).iter().collect();
-    assert_eq!(rows.len(), 4);
-    for (row, theta0) in rows.iter().zip(AMPLITUDE_DEMO_THETA0_RAD) {
+    for theta0 in AMPLITUDE_DEMO_THETA0_RAD {
+        let js = obj(&[
+            ("amplitude", 0.0.into()),
+            ("duration", 10.0.into()),
+            ("theta0", theta0.into()),
+        ]);
+        let out = linear_response(js, "down".into()).unwrap();
         let core = AmplitudeRow::of(&config, theta0).unwrap();
-        assert_eq!(num(row, "theta0"), theta0);
-        assert_eq!(opt(row, "period"), core.period_s);
-        assert_eq!(opt(row, "linear_period"), core.linear_period_s);
-        assert_eq!(num(row, "max_dtheta"), core.difference.max_dtheta_rad);
+        assert_eq!(opt(&out, "period"), core.period_s);
+        assert_eq!(opt(&out, "linear_period"), core.linear_period_s);
+        assert_eq!(num(&out, "max_dtheta"), core.difference.max_dtheta_rad);
+        assert!(core.period_s.is_some());
     }
 }
 

@@ -5,34 +5,25 @@ use crate::output::to_js;
 use cart_pendulum::convergence::{
     ConvergenceLab, Outcome, CONVERGENCE_DT_S, CONVERGENCE_INTEGRATORS,
 };
-use js_sys::{Function, Reflect};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
-use wasm_bindgen::JsCast;
 
-/// `performance.now()` (ms) where there is one (window and workers), else `Date.now()`.
-fn now_ms() -> f64 {
-    let performance = Reflect::get(&js_sys::global(), &JsValue::from_str("performance")).ok();
-    performance
-        .and_then(|p| {
-            let now = Reflect::get(&p, &JsValue::from_str("now")).ok()?;
-            now.dyn_ref::<Function>()?.call0(&p).ok()?.as_f64()
-        })
-        .unwrap_or_else(js_sys::Date::now)
+#[wasm_bindgen]
+extern "C" {
+    /// `performance.now()` (ms): the global of both the page and a worker has it.
+    #[wasm_bindgen(js_namespace = performance, js_name = now)]
+    fn now_ms() -> f64;
 }
 
 #[derive(Serialize)]
 struct Row {
     integrator: &'static str,
     dt: f64,
-    end: f64,
     /// `finished`, `diverged`, `no_reference` or `too_short`.
     outcome: &'static str,
     error_x: Option<f64>,
     error_theta: Option<f64>,
-    error_xdot: Option<f64>,
-    error_thetadot: Option<f64>,
-    /// The largest of the four, the error the slope is fitted to.
+    /// The largest of the four end-state errors (m, rad, m/s, rad/s): what the slope fits.
     error_state: Option<f64>,
     energy_error: Option<f64>,
     diverged_at: Option<f64>,
@@ -48,16 +39,16 @@ struct Slope {
 
 #[derive(Serialize)]
 struct View {
-    reference: &'static str,
     rows: Vec<Row>,
     slopes: Vec<Slope>,
 }
 
 /// The convergence lab for `config` (its own `dt` and `integrator` are replaced; no
-/// stored-sample cap): `{ reference, rows: [{ integrator, dt, end, outcome, error_x,
-/// error_theta, error_xdot, error_thetadot, error_state, energy_error, diverged_at, ms }],
-/// slopes: [{ integrator, slope, energy_slope }] }`. Errors are the end-of-run gaps to
-/// Dormand–Prince at rtol 1e-12 (m, rad, m/s, rad/s; energy in J) and `null` unless
+/// stored-sample cap): `{ rows: [{ integrator, dt, outcome, error_x, error_theta,
+/// error_state, energy_error, diverged_at, ms }], slopes: [{ integrator, slope,
+/// energy_slope }] }`. Errors are the end-of-run gaps to Dormand–Prince at rtol 1e-12 (m,
+/// rad; `error_state` the largest of x, θ, ẋ, θ̇ in SI units, which the slope is fitted to;
+/// energy in J) and `null` unless
 /// `outcome` is `"finished"`; a diverged run has `outcome: "diverged"` and `diverged_at`
 /// (s). `ms` is the run's wall time. A slope is `null` with fewer than 3 points in the
 /// asymptotic range.
@@ -78,18 +69,11 @@ pub fn convergence(
                 Outcome::Finished {
                     error_x_m,
                     error_theta_rad,
-                    error_xdot_mps,
-                    error_thetadot_rad_s,
                     energy_error_j,
+                    ..
                 } => (
                     "finished",
-                    Some([
-                        error_x_m,
-                        error_theta_rad,
-                        error_xdot_mps,
-                        error_thetadot_rad_s,
-                        energy_error_j,
-                    ]),
+                    Some([error_x_m, error_theta_rad, energy_error_j]),
                     None,
                 ),
                 Outcome::Diverged { at_s } => ("diverged", None, Some(at_s)),
@@ -100,14 +84,11 @@ pub fn convergence(
             rows.push(Row {
                 integrator: integrator.name(),
                 dt: point.dt_s,
-                end: point.end_s,
                 outcome,
                 error_x: error(0),
                 error_theta: error(1),
-                error_xdot: error(2),
-                error_thetadot: error(3),
                 error_state: point.state_error(),
-                energy_error: error(4),
+                energy_error: error(2),
                 diverged_at,
                 ms,
             });
@@ -123,9 +104,5 @@ pub fn convergence(
             energy_slope: s.energy,
         })
         .collect();
-    Ok(to_js(&View {
-        reference: "dopri5 at rtol = atol = 1e-12",
-        rows,
-        slopes,
-    }))
+    Ok(to_js(&View { rows, slopes }))
 }

@@ -22,9 +22,9 @@ impl Complex {
         Complex { re, im: 0.0 }
     }
 
-    /// `|z|`, without overflow for large parts.
+    /// `|z|` (no overflow guard: eigenvalues of a physical system are far from 1e154).
     pub fn abs(self) -> f64 {
-        libm::hypot(self.re, self.im)
+        libm::sqrt(self.re * self.re + self.im * self.im)
     }
 
     /// `re − i im`.
@@ -81,16 +81,12 @@ impl Mul<f64> for Complex {
 
 impl Div for Complex {
     type Output = Complex;
-    /// Smith's algorithm: no overflow or needless underflow in `|rhs|²`.
+    /// `z w̄ / |w|²`: the eigenvalue problem's numbers are far from overflow.
     fn div(self, rhs: Complex) -> Complex {
-        if rhs.re.abs() >= rhs.im.abs() {
-            let r = rhs.im / rhs.re;
-            let d = rhs.re + rhs.im * r;
-            Complex::new((self.re + self.im * r) / d, (self.im - self.re * r) / d)
-        } else {
-            let r = rhs.re / rhs.im;
-            let d = rhs.re * r + rhs.im;
-            Complex::new((self.re * r + self.im) / d, (self.im * r - self.re) / d)
-        }
+        let d = rhs.re * rhs.re + rhs.im * rhs.im;
+        Complex::new(
+            (self.re * rhs.re + self.im * rhs.im) / d,
+            (self.im * rhs.re - self.re * rhs.im) / d,
+        )
     }
 }

@@ -151,15 +151,17 @@ impl ConvergenceLab {
             REFERENCE_HOP_S,
             REFERENCE_TOLERANCES,
         );
-        // Dense output is queried in increasing time only, so visit the ends in that order.
-        let mut order: [usize; CONVERGENCE_DT_S.len()] = core::array::from_fn(|i| i);
-        order.sort_unstable_by(|&a, &b| {
-            self.end_s(CONVERGENCE_DT_S[a])
-                .total_cmp(&self.end_s(CONVERGENCE_DT_S[b]))
-        });
+        // Dense output is queried in increasing time only, so visit the ends in that order
+        // (by selection: ten items, and no sort machinery linked into the wasm).
+        let ends = CONVERGENCE_DT_S.map(|dt_s| self.end_s(dt_s));
+        let mut done = [false; CONVERGENCE_DT_S.len()];
         let mut hops_done = 0u64;
-        for index in order {
-            let end_s = self.end_s(CONVERGENCE_DT_S[index]);
+        while let Some(index) = (0..ends.len())
+            .filter(|&i| !done[i])
+            .min_by(|&a, &b| ends[a].total_cmp(&ends[b]))
+        {
+            done[index] = true;
+            let end_s = ends[index];
             let mut state = None;
             loop {
                 let hop_end_s = (hops_done + 1) as f64 * REFERENCE_HOP_S;
@@ -181,8 +183,10 @@ impl ConvergenceLab {
     }
 
     /// Runs `integrator` at the lab's `dt_index`-th step ([`CONVERGENCE_DT_S`]).
+    /// An index past the ladder means its last (smallest) step.
     pub fn point(&self, integrator: Integrator, dt_index: usize) -> ConvergencePoint {
-        let dt_s = CONVERGENCE_DT_S[dt_index.min(CONVERGENCE_DT_S.len() - 1)];
+        let dt_index = dt_index.min(CONVERGENCE_DT_S.len() - 1);
+        let dt_s = CONVERGENCE_DT_S[dt_index];
         let config = Config {
             integrator,
             dt: dt_s,

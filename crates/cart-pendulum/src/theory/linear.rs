@@ -208,24 +208,24 @@ impl Linearization {
     }
 
     /// The oscillatory modes (eigenvalue pairs with `Im λ > 0`), slowest first; at most two.
-    pub fn modes(&self) -> impl Iterator<Item = Mode> + '_ {
-        // Sorted by (re, im), so the `im > 0` members are one per pair; re-sort by frequency.
-        let mut modes = [None; 4];
-        let mut n = 0;
-        for z in self.eigenvalues.iter().filter(|z| z.im > 0.0) {
+    pub fn modes(&self) -> impl Iterator<Item = Mode> {
+        // Sorted by (re, im), so the `im > 0` members are one per pair.
+        let mut modes = [None; 2];
+        let pairs = self.eigenvalues.iter().filter(|z| z.im > 0.0);
+        for (slot, z) in modes.iter_mut().zip(pairs) {
             let natural = z.abs();
-            modes[n] = Some(Mode {
+            *slot = Some(Mode {
                 omega_rad_s: z.im,
                 natural_omega_rad_s: natural,
                 damping_ratio: -z.re / natural,
                 period_s: TAU / z.im,
             });
-            n += 1;
         }
-        modes[..n].sort_unstable_by(|a, b| {
-            let key = |m: &Option<Mode>| m.map_or(f64::INFINITY, |m| m.omega_rad_s);
-            key(a).total_cmp(&key(b))
-        });
+        if let [Some(a), Some(b)] = modes {
+            if b.omega_rad_s < a.omega_rad_s {
+                modes = [Some(b), Some(a)];
+            }
+        }
         modes.into_iter().flatten()
     }
 

@@ -42,7 +42,14 @@ pub(crate) fn quartic_roots(c: [f64; 5]) -> [Complex; 4] {
         // Adding +0 turns −0 into +0, so an exact zero prints and sorts as one.
         *z = Complex::new(z.re + 0.0, z.im + 0.0);
     }
-    roots.sort_unstable_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
+    // Insertion sort by (re, im): four elements, and no sort machinery linked into the wasm.
+    for i in 1..roots.len() {
+        let mut j = i;
+        while j > 0 && (roots[j].re, roots[j].im) < (roots[j - 1].re, roots[j - 1].im) {
+            roots.swap(j, j - 1);
+            j -= 1;
+        }
+    }
     roots
 }
 
@@ -93,12 +100,8 @@ fn eval(p: &[f64], z: Complex) -> (Complex, Complex) {
 /// Aberth–Ehrlich simultaneous iteration for the roots of `p` (degree `found.len()`).
 fn aberth(p: &[f64], found: &mut [Complex]) {
     let n = found.len();
-    // Fujiwara's bound on the largest root's magnitude: every root starts inside the circle.
-    let radius = (1..=n)
-        .map(|k| libm::pow((p[k] / p[0]).abs(), 1.0 / k as f64))
-        .fold(0.0, f64::max)
-        * 2.0;
-    let radius = if radius > 0.0 { radius } else { 1.0 };
+    // Cauchy's bound on the largest root's magnitude: every root starts inside the circle.
+    let radius = 1.0 + (1..=n).map(|k| (p[k] / p[0]).abs()).fold(0.0, f64::max);
     for (k, z) in found.iter_mut().enumerate() {
         // An angle offset off the real axis: a symmetric start can stall on it.
         let angle = core::f64::consts::TAU * k as f64 / n as f64 + 0.4;
