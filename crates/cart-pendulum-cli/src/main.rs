@@ -1,6 +1,8 @@
 //! `cart-pendulum`: the command line. Each subcommand is a module (`simulate.rs`, …) that
 //! takes the shared set-up flags of `setup.rs` (a preset, then one flag per field-table row).
 
+mod convergence;
+mod linearize;
 mod setup;
 mod simulate;
 
@@ -19,6 +21,11 @@ struct Cli {
 enum Command {
     /// Run one simulation and write CSV `t,x,theta,xdot,thetadot` to stdout.
     Simulate(simulate::SimulateArgs),
+    /// Linearise about θ = 0 or θ = π and print A, B, the eigenvalues and the modes as JSON.
+    Linearize(linearize::LinearizeArgs),
+    /// Each integrator's end-of-run error against Dormand–Prince over Δt = 0.1 … 1e-4 s, as
+    /// CSV `integrator,dt,error_x,error_theta,energy_error`; fitted slopes on stderr.
+    Convergence(convergence::ConvergenceArgs),
 }
 
 /// Exit status for bad usage, as clap uses.
@@ -39,6 +46,8 @@ fn main() -> ExitCode {
     };
     match cli.command {
         Command::Simulate(args) => simulate::run(&args),
+        Command::Linearize(args) => linearize::run(&args),
+        Command::Convergence(args) => convergence::run(&args),
     }
 }
 

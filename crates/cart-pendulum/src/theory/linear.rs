@@ -179,6 +179,8 @@ impl Linearization {
                 neg_minv_d[1].1,
             ],
         ];
+        // +0 turns the −0 of a zero stiffness or damping times −1 into a plain 0.
+        let a = a.map(|row| row.map(|v| v + 0.0));
         let characteristic = pencil.characteristic();
         Linearization {
             equilibrium,
@@ -217,7 +219,7 @@ impl Linearization {
             *slot = Some(Mode {
                 omega_rad_s: z.im,
                 natural_omega_rad_s: natural,
-                damping_ratio: -z.re / natural,
+                damping_ratio: -z.re / natural + 0.0,
                 period_s: TAU / z.im,
             });
         }
