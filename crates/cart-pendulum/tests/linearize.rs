@@ -359,3 +359,89 @@ fn a_times_a_state_plus_b_times_a_force_is_the_derivative_used_by_the_linear_res
         assert!((d[i] - expected).abs() < 1e-15 * (1.0 + expected.abs()));
     }
 }
+
+mod any_valid_system {
+    use super::*;
+    use cart_pendulum::limits;
+    use proptest::prelude::*;
+
+    /// A value across the whole allowed range of a field, log-spread so small and large
+    /// magnitudes both occur (zero included where allowed).
+    fn spread(min_positive: f64, max: f64, zero_allowed: bool) -> impl Strategy<Value = f64> {
+        let log = (min_positive.log10()..max.log10()).prop_map(|e| 10f64.powf(e));
+        if zero_allowed {
+            prop_oneof![Just(0.0), log].boxed()
+        } else {
+            log.boxed()
+        }
+    }
+
+    fn params() -> impl Strategy<Value = Parameters> {
+        (
+            spread(1e-2, limits::M1.max, false),
+            spread(1e-2, limits::M2.max, false),
+            spread(1e-2, limits::L.max, false),
+            spread(1e-1, limits::G.max, true),
+            spread(1e-3, limits::B_CART.max, true),
+            spread(1e-4, limits::B_PIVOT.max, true),
+            spread(1e-2, limits::K_SPRING.max, true),
+        )
+            .prop_map(|(m1, m2, l, g, b_cart, b_pivot, k_spring)| Parameters {
+                m1,
+                m2,
+                l,
+                g,
+                b_cart,
+                b_pivot,
+                k_spring,
+            })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 500, ..ProptestConfig::default() })]
+
+        #[test]
+        fn every_valid_system_has_four_finite_sorted_eigenvalues_that_are_roots_of_det_lambda_i_minus_a(
+            p in params()
+        ) {
+            for eq in Equilibrium::ALL {
+                let lin = Linearization::of(&model(p), eq);
+                let e = lin.eigenvalues;
+                prop_assert!(e.iter().all(|z| z.re.is_finite() && z.im.is_finite()), "{:?}", e);
+                for pair in e.windows(2) {
+                    prop_assert!((pair[0].re, pair[0].im) <= (pair[1].re, pair[1].im));
+                }
+                for &z in &e {
+                    let scale: f64 = lin
+                        .a
+                        .iter()
+                        .map(|row| z.abs() + row.iter().map(|v| v.abs()).sum::<f64>())
+                        .product();
+                    let residual = det_lambda_i_minus_a(&lin.a, z).abs();
+                    // Near-double roots (critical damping) are only determined to √ε.
+                    prop_assert!(residual <= 1e-7 * scale, "{:?} {}: λ = {:?}, {:e} vs {:e}", p, eq, z, residual, scale);
+                }
+                // Passive damping and springs never destabilise the hanging position.
+                if eq == Equilibrium::Down {
+                    prop_assert!(lin.unstable_eigenvalue().is_none(), "{:?}: {:?}", p, e);
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn a_heavy_cart_on_a_stiff_spring_with_a_whisper_of_hinge_damping_is_still_stable_hanging() {
+    // The cart's spring mode barely feels the hinge (Re λ ≈ −2e-7 against |λ| ≈ 3.2): the
+    // solver must keep that sign, not round it into growth.
+    let p = Parameters {
+        m1: 1000.0,
+        m2: 0.01,
+        b_pivot: 1e-4,
+        k_spring: 10_000.0,
+        ..report()
+    };
+    let lin = Linearization::of(&model(p), Equilibrium::Down);
+    assert_eq!(lin.unstable_eigenvalue(), None, "{:?}", lin.eigenvalues);
+    assert_eq!(lin.modes().count(), 2);
+}

@@ -232,10 +232,15 @@ impl Linearization {
     }
 
     /// The growth rate (1/s) of the fastest-growing motion: the largest positive real part of
-    /// an eigenvalue, or `None` when no eigenvalue lies in the right half-plane.
+    /// an eigenvalue, or `None` when none lies in the right half-plane by more than the
+    /// solver's resolution (1e-9 of its magnitude: a barely damped mode must not read as
+    /// unstable because of rounding).
     pub fn unstable_eigenvalue(&self) -> Option<f64> {
         // Sorted by real part, so the last is the largest.
-        let re = self.eigenvalues[3].re;
-        (re > 0.0).then_some(re)
+        let z = self.eigenvalues[3];
+        (z.re > UNSTABLE_RELATIVE_RE * z.abs()).then_some(z.re)
     }
 }
+
+/// A real part this small relative to its eigenvalue is rounding, not growth.
+const UNSTABLE_RELATIVE_RE: f64 = 1e-9;
