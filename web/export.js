@@ -1,59 +1,42 @@
 // The Export group: CSV of the run (and of compare mode's run B), PNG of the plots, and the
 // report's looping GIF, encoded by a separate wasm module in a worker (gif-worker.js) that
 // is loaded only when the user asks for a GIF.
-import { Simulator } from './pkg/cart_pendulum_wasm.js';
+import { runOf } from './run.js';
+import { drawRun } from './scene-view.js';
+import { configComment } from './fields.js';
 
 /** The CSV header: SI units, radians; f in N, E in J. */
-export const CSV_HEADER = 't,x,theta,xdot,thetadot,f,E';
+const CSV_HEADER = 't,x,theta,xdot,thetadot,f,E';
 
 /** GIF frames are this size in pixels (CSS px at a pixel ratio of 1). */
-export const GIF_WIDTH = 640;
-export const GIF_HEIGHT = 360;
+const GIF_WIDTH = 640;
+const GIF_HEIGHT = 360;
 /** The report's GIF: a frame every 0.1 s of simulated time (100 steps at Δt = 1 ms)… */
-export const GIF_FRAME_EVERY_S = 0.1;
+const GIF_FRAME_EVERY_S = 0.1;
 /** …each shown for 0.05 s (5 hundredths), looping forever. */
-export const GIF_DELAY_CS = 5;
+const GIF_DELAY_CS = 5;
 // Frames sent to the worker and not yet encoded; bounds memory (each is ~0.9 MB).
 const MAX_IN_FLIGHT = 4;
 
 const $ = (id) => document.getElementById(id);
 
-/** Total energy at each sample: K + U as the core defines them (SPEC), for a Simulator that
- *  has no energies() of its own. */
-function energyFormula(config, rows, i) {
-  const { m1, m2, l, g } = config;
-  const theta = rows[i * 5 + 2];
-  const xdot = rows[i * 5 + 3];
-  const thetadot = rows[i * 5 + 4];
-  const k = 0.5 * ((m1 + m2) * xdot * xdot + 2 * m2 * l * Math.cos(theta) * xdot * thetadot + m2 * l * l * thetadot * thetadot);
-  const s = Math.sin(theta / 2);
-  return k + m2 * g * l * 2 * s * s;
-}
-
-/** The run's CSV: one line per sample, numbers as String(x) (shortest exact round trip). */
-export function csvText(sim) {
-  const rows = sim.rows();
-  const forces = sim.forces();
-  const n = sim.sampleCount();
-  const config = sim.config();
-  let energy = (i) => energyFormula(config, rows, i);
-  if (typeof sim.energies === 'function') {
-    // The binding's own K + U, computed the core's way: exact, not a JS re-derivation.
-    const e = sim.energies();
-    const width = n > 0 ? e.length / n : 0;
-    if (Number.isInteger(width) && width > 2) energy = (i) => e[i * width + 2];
-  }
-  const lines = new Array(n + 1);
-  lines[0] = CSV_HEADER;
+/**
+ * A run as CSV: a `#` line naming its config, the header, then one line per sample with
+ * numbers as String(x) (the shortest exact round trip) and E from the binding's energies.
+ */
+function csvText(run) {
+  const n = run.samples;
+  const lines = new Array(n + 2);
+  lines[0] = `# ${configComment(run.config)}`;
+  lines[1] = CSV_HEADER;
   for (let i = 0; i < n; i++) {
-    const b = i * 5;
-    lines[i + 1] = `${rows[b]},${rows[b + 1]},${rows[b + 2]},${rows[b + 3]},${rows[b + 4]},${forces[i]},${energy(i)}`;
+    lines[i + 2] = `${run.t(i)},${run.x(i)},${run.theta(i)},${run.xdot(i)},${run.thetadot(i)},${run.f(i)},${run.energyAt(i).E}`;
   }
   return `${lines.join('\n')}\n`;
 }
 
 /** Saves `blob` as a download named `name` (a blob: URL, so no request leaves the page). */
-export function download(blob, name) {
+function download(blob, name) {
   const url = URL.createObjectURL(blob);
   const a = document.createElement('a');
   a.href = url;
@@ -66,7 +49,7 @@ export function download(blob, name) {
 }
 
 /** Sample indices of the GIF's frames: every round(0.1 s / Δt) samples from t = 0. */
-export function gifFrameIndices(sampleCount, dt) {
+function gifFrameIndices(sampleCount, dt) {
   const every = Math.max(1, Math.round(GIF_FRAME_EVERY_S / dt));
   const indices = [];
   for (let i = 0; i < sampleCount; i += every) indices.push(i);
@@ -86,7 +69,7 @@ function plotFigures() {
 }
 
 /** One PNG of all visible plots stacked, each under its caption, on white. */
-export function plotsCanvas() {
+function plotsCanvas() {
   const figures = plotFigures();
   const ratio = window.devicePixelRatio || 1;
   const band = Math.round(30 * ratio);
@@ -137,12 +120,13 @@ function gifWorker() {
  * the report's GIF. `onProgress(done, total)`; `signal` (an AbortSignal) cancels.
  * Resolves with the GIF's bytes.
  */
-export async function encodeGif(config, { onProgress = () => {}, signal } = {}) {
-  const sim = new Simulator(config);
+async function encodeGif(config, { onProgress = () => {}, signal } = {}) {
+  const run = runOf(config);
+  // The report's framing: the whole run.
+  const scene = run.sim.scene();
   const worker = gifWorker();
   try {
-    sim.run();
-    const indices = gifFrameIndices(sim.sampleCount(), sim.config().dt);
+    const indices = gifFrameIndices(run.samples, run.config.dt);
     const canvas = document.createElement('canvas');
     canvas.width = GIF_WIDTH;
     canvas.height = GIF_HEIGHT;
@@ -191,7 +175,7 @@ export async function encodeGif(config, { onProgress = () => {}, signal } = {}) 
         });
       }
       if (stopped) break;
-      sim.drawFrame(ctx, indices[k], GIF_WIDTH, GIF_HEIGHT, 1);
+      drawRun(ctx, scene, GIF_WIDTH, GIF_HEIGHT, 1, run, indices[k]);
       const rgba = ctx.getImageData(0, 0, GIF_WIDTH, GIF_HEIGHT).data;
       worker.postMessage({ type: 'frame', rgba: rgba.buffer, delay: GIF_DELAY_CS }, [rgba.buffer]);
     }
@@ -201,7 +185,8 @@ export async function encodeGif(config, { onProgress = () => {}, signal } = {}) 
     return bytes;
   } finally {
     worker.terminate();
-    sim.free();
+    scene.free();
+    run.free();
   }
 }
 
@@ -212,7 +197,7 @@ function wireGif(hooks, status) {
   let controller = null;
   start.addEventListener('click', async () => {
     if (controller) return;
-    const config = hooks.config();
+    const config = hooks.runA()?.config;
     if (!config) return;
     controller = new AbortController();
     start.disabled = true;
@@ -245,31 +230,32 @@ function wireGif(hooks, status) {
   cancel.addEventListener('click', () => controller?.abort());
 }
 
+/** Saves `run` as the CSV download `name` and says so in `status`. */
+function saveCsv(run, name, status) {
+  download(new Blob([csvText(run)], { type: 'text/csv' }), name);
+  status.textContent = `Saved ${name} (${run.samples} rows).`;
+}
+
 /**
- * Wires the Export group. `hooks.simulator()` is the running Simulator (run A),
- * `hooks.config()` its config, `hooks.simulatorB?.()` compare mode's run B or null.
- * Call `hooks`' owner's `refresh()` (returned) after every run so "CSV of run B" shows
- * only when there is a run B.
+ * Wires the Export group. `hooks.runA()` is the page's run, `hooks.runB()` compare mode's
+ * run B or null. Call the returned `refresh()` after every run so "CSV of run B" shows only
+ * when there is a run B.
  */
 export function initExport(hooks) {
   const status = $('export-status');
   $('export-csv').addEventListener('click', () => {
-    const sim = hooks.simulator();
-    if (!sim) return;
-    download(new Blob([csvText(sim)], { type: 'text/csv' }), 'cart-pendulum.csv');
-    status.textContent = `Saved cart-pendulum.csv (${sim.sampleCount()} rows).`;
+    const run = hooks.runA();
+    if (run) saveCsv(run, 'cart-pendulum.csv', status);
   });
   const csvB = $('export-csv-b');
   csvB.addEventListener('click', () => {
-    const sim = hooks.simulatorB?.();
-    if (!sim) return;
-    download(new Blob([csvText(sim)], { type: 'text/csv' }), 'cart-pendulum-B.csv');
-    status.textContent = `Saved cart-pendulum-B.csv (${sim.sampleCount()} rows).`;
+    const run = hooks.runB();
+    if (run) saveCsv(run, 'cart-pendulum-B.csv', status);
   });
   $('export-png').addEventListener('click', () => exportPng(status));
   wireGif(hooks, status);
   const refresh = () => {
-    csvB.hidden = !hooks.simulatorB?.();
+    csvB.hidden = !hooks.runB();
   };
   refresh();
   return { refresh };

@@ -2,17 +2,13 @@
 // it, restored when a link is opened. Field names are the config's (m1, m2, …, integrator),
 // numbers in SI units and radians at full precision (String(x) round-trips every double).
 // A bad field in a link falls back to its default with a visible note naming it and why;
-// URL text only ever reaches the page as textContent.
+// URL text only ever reaches the page as textContent. The keys are the field table's
+// names, in its order.
+import { Simulator } from './pkg/cart_pendulum_wasm.js';
+import { fieldTable, fieldNamed } from './fields.js';
 
 /** The config fields a link carries, in the order the URL lists them. */
-export const LINK_FIELDS = [
-  'm1', 'm2', 'l', 'g', 'b_cart', 'b_pivot',
-  'amplitude', 'frequency', 'phase', 'waveform',
-  'x0', 'theta0', 'xdot0', 'thetadot0',
-  'dt', 'duration', 'integrator',
-];
-
-const NAMED_FIELDS = new Set(['waveform', 'integrator']);
+const linkFields = () => fieldTable().map((f) => f.name);
 
 // Other modules' state (compare mode's run B, …) joins the link through these parts:
 // { owns(key): bool, write(): { key: string }, read(values: { key: string }, note(text)) }.
@@ -20,7 +16,7 @@ const NAMED_FIELDS = new Set(['waveform', 'integrator']);
 const parts = [];
 
 /** Adds another module's state to the link (see `parts` above). */
-export function registerPermalinkPart(part) {
+function registerPermalinkPart(part) {
   parts.push(part);
 }
 
@@ -36,10 +32,10 @@ function messageOf(error) {
   return error instanceof Error ? error.message : String(error);
 }
 
-/** The query string for `config` plus every registered part, fields in LINK_FIELDS order. */
-export function encodeState(config) {
+/** The query string for `config` plus every registered part, fields in table order. */
+function encodeState(config) {
   const params = new URLSearchParams();
-  for (const field of LINK_FIELDS) {
+  for (const field of linkFields()) {
     if (config[field] !== undefined && config[field] !== null) params.set(field, String(config[field]));
   }
   for (const part of parts) {
@@ -53,7 +49,7 @@ export function encodeState(config) {
  * the fields that passed (the Simulator's own checks, so the core's messages), `notes` one
  * line per ignored field, `present` whether the link carried any state at all.
  */
-export function decodeState(search, Simulator) {
+function decodeState(search) {
   const params = new URLSearchParams(search);
   const config = {};
   const notes = [];
@@ -70,8 +66,8 @@ export function decodeState(search, Simulator) {
     const raw = values[values.length - 1];
     present = true;
     const owner = parts.findIndex((p) => p.owns(key));
-    if (LINK_FIELDS.includes(key)) {
-      const field = parseField(key, key, raw, Simulator);
+    if (fieldNamed(key)) {
+      const field = parseField(key, key, raw);
       if ('note' in field) notes.push(field.note);
       else config[key] = field.value;
     } else if (owner >= 0) {
@@ -83,7 +79,7 @@ export function decodeState(search, Simulator) {
 
   // Fields fine alone can still clash (duration / dt asks for too many samples): drop the
   // field the core names, one at a time, until the whole config passes.
-  for (let tries = 0; tries < LINK_FIELDS.length; tries++) {
+  for (let tries = 0; tries < fieldTable().length; tries++) {
     try {
       check(config);
       break;
@@ -105,9 +101,9 @@ export function decodeState(search, Simulator) {
  * One config field's link text: `{ value }` if the Simulator takes it, else `{ note }` saying
  * why not (the core's message). `label` is how the note names it (`m2`, `B.m2`).
  */
-function parseField(label, field, raw, Simulator) {
+function parseField(label, field, raw) {
   let value = raw;
-  if (!NAMED_FIELDS.has(field)) {
+  if (fieldNamed(field).kind === 'number') {
     value = Number(raw);
     if (raw.trim() === '' || raw.trim() !== raw || !Number.isFinite(value)) {
       return { note: `${label}: ${shown(raw)} is not a number, so the default is used.` };
@@ -123,17 +119,17 @@ function parseField(label, field, raw, Simulator) {
 
 /**
  * Compare mode in the link: `compare=1` and run B's differences from A as `B.<field>`.
- * `link` is compare.js's `{ read(), restore(overrides) }`.
+ * `compare` is compare.js's `{ linkState(), restore(overrides) }`.
  */
-export function registerComparePart(link, Simulator) {
+export function registerComparePart(compare) {
   const PREFIX = 'B.';
   registerPermalinkPart({
     owns: (key) => key === 'compare' || key.startsWith(PREFIX),
     write() {
-      const { on, overrides } = link.read();
+      const { on, overrides } = compare.linkState();
       if (!on) return {};
       const out = { compare: '1' };
-      for (const field of LINK_FIELDS) {
+      for (const field of linkFields()) {
         if (field in overrides) out[PREFIX + field] = String(overrides[field]);
       }
       return out;
@@ -143,11 +139,11 @@ export function registerComparePart(link, Simulator) {
       for (const [key, raw] of Object.entries(values)) {
         if (key === 'compare') continue;
         const field = key.slice(PREFIX.length);
-        if (!LINK_FIELDS.includes(field)) {
+        if (!fieldNamed(field)) {
           note(`unknown field ${shown(key)} ignored.`);
           continue;
         }
-        const parsed = parseField(key, field, raw, Simulator);
+        const parsed = parseField(key, field, raw);
         if ('note' in parsed) note(parsed.note.replace('the default is used', 'run B keeps A’s value').replace('The default is used', 'Run B keeps A’s value'));
         else overrides[field] = parsed.value;
       }
@@ -159,9 +155,9 @@ export function registerComparePart(link, Simulator) {
         note(`compare: ${shown(values.compare)} is not 1, so there is no run B.`);
         return;
       }
-      for (let tries = 0; tries <= LINK_FIELDS.length; tries++) {
+      for (let tries = 0; tries <= fieldTable().length; tries++) {
         try {
-          link.restore(overrides);
+          compare.restore(overrides);
           return;
         } catch (error) {
           const field = error?.field;
@@ -194,7 +190,7 @@ function showNotes(notes) {
 let writeTimer = 0;
 
 /** The link that opens the current state. */
-export function currentLink(config) {
+function currentLink(config) {
   const url = new URL(location.href);
   url.search = encodeState(config);
   return url.href;
@@ -237,14 +233,14 @@ async function copyLink(getConfig) {
 }
 
 /**
- * Wires permalinks into the page. `Simulator` checks a link's fields; `apply(config)` makes a
+ * Wires permalinks into the page. `apply(config)` makes a
  * (partial, already checked) config the running one; `current()` returns the running config.
  * Call after the page can run; returns true when the page's state came from the link, false
  * when there was none (the caller then shows its usual start). Call `changed()` whenever the
  * state changes; the URL follows shortly after.
  */
-export function initPermalink({ Simulator, apply, current }) {
-  const { config, notes, present, partValues } = decodeState(location.search, Simulator);
+export function initPermalink({ apply, current }) {
+  const { config, notes, present, partValues } = decodeState(location.search);
   let restored = false;
   if (present) {
     try {

@@ -10,6 +10,12 @@ const OUTLINE: &str = "#1f2d3d";
 const WHEEL: &str = "#3a3a3a";
 const BOB: &str = "#000000";
 const ARROW: &str = "#d9480f";
+/// Compare mode's run B: the page's plots draw it in this colour, dashed.
+const GHOST: &str = "#9c36b5";
+const SPRING: &str = "#495057";
+
+/// Zig-zags in a drawn wall spring, whatever its length.
+const SPRING_ZIGS: u32 = 14;
 
 /// The arrow's length at the largest possible |f| (the amplitude A), in rod lengths: long enough to read, short
 /// enough to stay inside the view's `l + d` margin beside the cart.
@@ -88,6 +94,13 @@ impl Viewport {
     }
 }
 
+/// Which run a figure is: the page's run A, or compare mode's run B drawn over it.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Figure {
+    Solid,
+    Ghost,
+}
+
 /// A scene framed to one run: the rod length and the cart's range fix the view, the
 /// largest |f| fixes the arrow's scale.
 #[wasm_bindgen]
@@ -97,6 +110,27 @@ pub struct Scene {
     x_min: f64,
     x_max: f64,
     force_max: f64,
+}
+
+/// Draws in CSS pixels under a `pixel_ratio` transform (1 for a nonsense ratio).
+fn set_ratio(ctx: &CanvasRenderingContext2d, pixel_ratio: f64) {
+    let ratio = if pixel_ratio.is_finite() && pixel_ratio > 0.0 {
+        pixel_ratio
+    } else {
+        1.0
+    };
+    // Canvas calls only fail on non-finite numbers, which this module never passes on
+    // purpose; a failed call just leaves that part undrawn.
+    let _ = ctx.set_transform(ratio, 0.0, 0.0, ratio, 0.0, 0.0);
+}
+
+/// A canvas line-dash pattern (CSS px); empty for solid lines.
+fn dash(pattern: &[f64]) -> JsValue {
+    let array = js_sys::Array::new();
+    for &v in pattern {
+        array.push(&JsValue::from_f64(v));
+    }
+    array.into()
 }
 
 /// `v` if finite, else `fallback`: the scene accepts any number and never panics.
@@ -183,21 +217,11 @@ impl Scene {
         theta: f64,
         force: f64,
     ) {
-        let ratio = if pixel_ratio.is_finite() && pixel_ratio > 0.0 {
-            pixel_ratio
-        } else {
-            1.0
-        };
-        // Canvas calls only fail on non-finite numbers, which this module never passes on
-        // purpose; a failed call just leaves that part undrawn.
-        let _ = ctx.set_transform(ratio, 0.0, 0.0, ratio, 0.0, 0.0);
+        set_ratio(ctx, pixel_ratio);
         ctx.set_fill_style_str(BACKGROUND);
         ctx.fill_rect(0.0, 0.0, css_width, css_height);
 
-        let g = &self.geometry;
         let view = self.viewport(css_width, css_height);
-        let s = view.scale;
-        let d = g.wheel_diameter;
         let x = finite_or(x, 0.0);
         let theta = finite_or(theta, 0.0);
         ctx.set_line_cap("round");
@@ -212,56 +236,171 @@ impl Scene {
         ctx.line_to(css_width, track_y);
         ctx.stroke();
 
-        // Wheels: diameter d, left edges at x − 2d and x + d, resting on the track.
-        ctx.set_fill_style_str(WHEEL);
-        for left in [x - 2.0 * d, x + d] {
-            let (cx, cy) = view.point(left + d / 2.0, d / 2.0);
-            ctx.begin_path();
-            let _ = ctx.arc(cx, cy, (d / 2.0 * s).max(1.0), 0.0, core::f64::consts::TAU);
-            ctx.fill();
+        Scene::draw_figure(ctx, &view, &self.geometry, x, theta, Figure::Solid);
+        self.draw_force_arrow(ctx, &view, x, force);
+    }
+
+    /// Draws a second run's figure over a frame already drawn: compare mode's run B as a
+    /// dashed purple ghost (outline cart, dashed rod, ring bob, labelled "B"), with its own
+    /// rod length `l` (m) in this scene's framing. Same size arguments as [`Scene::draw`].
+    #[wasm_bindgen(js_name = drawGhost)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn draw_ghost(
+        &self,
+        ctx: &CanvasRenderingContext2d,
+        css_width: f64,
+        css_height: f64,
+        pixel_ratio: f64,
+        x: f64,
+        theta: f64,
+        l: f64,
+    ) {
+        set_ratio(ctx, pixel_ratio);
+        let view = self.viewport(css_width, css_height);
+        let g = self.geometry_for(l);
+        let (x, theta) = (finite_or(x, 0.0), finite_or(theta, 0.0));
+        Scene::draw_figure(ctx, &view, &g, x, theta, Figure::Ghost);
+    }
+
+    /// Draws a wall spring (a zig-zag) from the canvas's left edge to the left side of a
+    /// cart at `x` (m) with rod length `l` (m), at the cart's centre height; `ghost` draws
+    /// it in run B's dashed purple. Nothing when the cart's side is off the left edge.
+    #[wasm_bindgen(js_name = drawSpring)]
+    #[allow(clippy::too_many_arguments)]
+    pub fn draw_spring(
+        &self,
+        ctx: &CanvasRenderingContext2d,
+        css_width: f64,
+        css_height: f64,
+        pixel_ratio: f64,
+        x: f64,
+        l: f64,
+        ghost: bool,
+    ) {
+        set_ratio(ctx, pixel_ratio);
+        let view = self.viewport(css_width, css_height);
+        let g = self.geometry_for(l);
+        let (end_x, y) = view.point(finite_or(x, 0.0) - g.cart_width / 2.0, g.pivot_height());
+        if !(end_x > 4.0) {
+            return;
+        }
+        let amplitude = (g.cart_height * view.scale / 4.0).max(3.0);
+        let pitch = end_x / f64::from(2 * SPRING_ZIGS);
+        ctx.save();
+        ctx.set_stroke_style_str(if ghost { GHOST } else { SPRING });
+        ctx.set_line_width(2.0);
+        if ghost {
+            ctx.set_global_alpha(0.85);
+        }
+        ctx.begin_path();
+        ctx.move_to(0.0, y);
+        for k in 1..2 * SPRING_ZIGS {
+            let side = if k % 2 == 1 { -1.0 } else { 1.0 };
+            ctx.line_to(f64::from(k) * pitch, y + side * amplitude);
+        }
+        ctx.line_to(end_x, y);
+        ctx.stroke();
+        ctx.restore();
+    }
+}
+
+impl Scene {
+    /// One run's figure, as run A (wheels, filled cart, black bob, hinge pin) or as the
+    /// ghost of run B (dashed purple outline and rod, a ring for the bob, labelled "B").
+    /// `g` is that run's geometry: B may have another rod length than the framing's.
+    fn draw_figure(
+        ctx: &CanvasRenderingContext2d,
+        view: &Viewport,
+        g: &SceneGeometry,
+        x: f64,
+        theta: f64,
+        style: Figure,
+    ) {
+        let ghost = style == Figure::Ghost;
+        let s = view.scale;
+        let d = g.wheel_diameter;
+        let line = if ghost { GHOST } else { OUTLINE };
+        ctx.save();
+        if ghost {
+            ctx.set_global_alpha(0.85);
+            let _ = ctx.set_line_dash(&dash(&[8.0, 6.0]));
+        } else {
+            // Wheels: diameter d, left edges at x − 2d and x + d, resting on the track.
+            ctx.set_fill_style_str(WHEEL);
+            for left in [x - 2.0 * d, x + d] {
+                let (cx, cy) = view.point(left + d / 2.0, d / 2.0);
+                ctx.begin_path();
+                let _ = ctx.arc(cx, cy, (d / 2.0 * s).max(1.0), 0.0, core::f64::consts::TAU);
+                ctx.fill();
+            }
         }
 
         // Cart: W × H centred at (x, d + H/2), so its bottom sits on the wheels' tops.
         let (left, top) = view.point(x - g.cart_width / 2.0, d + g.cart_height);
-        ctx.set_fill_style_str(CART_FILL);
-        ctx.fill_rect(left, top, g.cart_width * s, g.cart_height * s);
-        ctx.set_stroke_style_str(OUTLINE);
-        ctx.set_line_width(2.0);
+        if !ghost {
+            ctx.set_fill_style_str(CART_FILL);
+            ctx.fill_rect(left, top, g.cart_width * s, g.cart_height * s);
+        }
+        ctx.set_stroke_style_str(line);
+        ctx.set_line_width(if ghost { 3.0 } else { 2.0 });
         ctx.stroke_rect(left, top, g.cart_width * s, g.cart_height * s);
 
         // Rod from the cart centre (the hinge) to the bob.
         let (pivot_x, pivot_y) = view.point(x, g.pivot_height());
         let (bob_wx, bob_wy) = g.bob(x, theta);
         let (bob_x, bob_y) = view.point(bob_wx, bob_wy);
+        ctx.set_stroke_style_str(if ghost { GHOST } else { OUTLINE });
         ctx.set_line_width(3.0);
         ctx.begin_path();
         ctx.move_to(pivot_x, pivot_y);
         ctx.line_to(bob_x, bob_y);
         ctx.stroke();
 
-        // Bob: a filled black disc, never smaller than a few pixels on a wide view.
-        ctx.set_fill_style_str(BOB);
         ctx.begin_path();
-        let _ = ctx.arc(
-            bob_x,
-            bob_y,
-            (g.bob_radius * s).max(3.0),
-            0.0,
-            core::f64::consts::TAU,
-        );
-        ctx.fill();
-
-        // Hinge pin, so the rod visibly starts at the cart centre.
-        ctx.set_fill_style_str(OUTLINE);
-        ctx.begin_path();
-        let _ = ctx.arc(pivot_x, pivot_y, 3.0, 0.0, core::f64::consts::TAU);
-        ctx.fill();
-
-        self.draw_force_arrow(ctx, &view, x, force);
+        if ghost {
+            // A ring, so A's black bob still shows through where the two overlap.
+            let _ = ctx.set_line_dash(&dash(&[]));
+            let _ = ctx.arc(
+                bob_x,
+                bob_y,
+                (g.bob_radius * s).max(5.0),
+                0.0,
+                core::f64::consts::TAU,
+            );
+            ctx.stroke();
+            ctx.set_global_alpha(1.0);
+            ctx.set_fill_style_str(GHOST);
+            ctx.set_font("bold 16px system-ui, sans-serif");
+            let _ = ctx.fill_text("B", left + g.cart_width * s + 4.0, top - 2.0);
+        } else {
+            // A filled black disc, never smaller than a few pixels on a wide view.
+            ctx.set_fill_style_str(BOB);
+            let _ = ctx.arc(
+                bob_x,
+                bob_y,
+                (g.bob_radius * s).max(3.0),
+                0.0,
+                core::f64::consts::TAU,
+            );
+            ctx.fill();
+            // Hinge pin, so the rod visibly starts at the cart centre.
+            ctx.set_fill_style_str(OUTLINE);
+            ctx.begin_path();
+            let _ = ctx.arc(pivot_x, pivot_y, 3.0, 0.0, core::f64::consts::TAU);
+            ctx.fill();
+        }
+        ctx.restore();
     }
-}
 
-impl Scene {
+    /// Another run's geometry (rod length `l`, m) in this framing; this scene's for a bad `l`.
+    fn geometry_for(&self, l: f64) -> SceneGeometry {
+        if l.is_finite() && l > 0.0 {
+            SceneGeometry::new(l)
+        } else {
+            self.geometry
+        }
+    }
+
     fn viewport(&self, css_width: f64, css_height: f64) -> Viewport {
         let [left, right, bottom, top] = self.geometry.view(self.x_min, self.x_max);
         let (w, h) = (finite_or(css_width, 0.0), finite_or(css_height, 0.0));

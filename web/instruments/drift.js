@@ -1,0 +1,116 @@
+// Integrator error: how far E − W_f + W_d wanders from E₀ over the run (%), and the largest
+// deviation of x and θ from an RK4 run of the same set-up.
+import { B_STROKE, B_DASH } from '../plots.js';
+import { runOf } from '../run.js';
+import { fmt, signed, panel, element, line, setShow, timePlot, overTime } from './kit.js';
+
+const DEG = 180 / Math.PI;
+/** The accurate method the other integrators are measured against, at the same Δt. */
+const REFERENCE = 'rk4';
+
+// A few recent set-ups are plenty: A and B, each before and after one change.
+const MAX_REFERENCES = 4;
+const references = new Map(); // JSON of the reference config → its { x, theta } columns
+
+function referenceColumns(config) {
+  const refConfig = { ...config, integrator: REFERENCE };
+  const key = JSON.stringify(refConfig);
+  let cols = references.get(key);
+  if (!cols) {
+    const run = runOf(refConfig);
+    cols = { x: run.column('x'), theta: run.column('theta') };
+    run.free();
+    references.set(key, cols);
+    while (references.size > MAX_REFERENCES) references.delete(references.keys().next().value);
+  }
+  return cols;
+}
+
+/** Largest |Δx| (m) and |Δθ| (°) from the reference run, or null when this run is it. */
+function deviation(run) {
+  if (run.config.integrator === REFERENCE) return null;
+  const ref = referenceColumns(run.config);
+  const n = Math.min(run.samples, ref.x.length);
+  let dx = 0;
+  let dtheta = 0;
+  for (let i = 0; i < n; i++) {
+    dx = Math.max(dx, Math.abs(run.x(i) - ref.x[i]));
+    dtheta = Math.max(dtheta, Math.abs(run.theta(i) - ref.theta[i]) * DEG);
+  }
+  return { dx, dtheta };
+}
+
+/** The energy error series (E − W_f + W_d − E₀) / scale in %, its largest value and its scale. */
+function energyError(run) {
+  const n = run.samples;
+  const e = run.energyColumn('E');
+  const wf = run.energyColumn('W_f');
+  const wd = run.energyColumn('W_d');
+  let maxE = 0;
+  for (const v of e) maxE = Math.max(maxE, Math.abs(v));
+  const e0 = n > 0 ? e[0] : 0;
+  // Relative to E₀ when the run starts with energy; from rest (E₀ = 0), to its largest E.
+  const byE0 = Math.abs(e0) >= 1e-3 * maxE && e0 !== 0;
+  const scale = byE0 ? Math.abs(e0) : maxE || 1;
+  const series = new Float64Array(n);
+  let max = 0;
+  for (let i = 0; i < n; i++) {
+    series[i] = ((e[i] - wf[i] + wd[i] - e0) / scale) * 100;
+    if (Math.abs(series[i]) > Math.abs(max)) max = series[i];
+  }
+  return { series, max, byE0 };
+}
+
+function showStats(driftBox, deviationBox, run, error, dev, label) {
+  const end = error.series[run.samples - 1] ?? 0;
+  driftBox.textContent =
+    `${label}: energy error at the end ${signed(end)} % (largest ${signed(error.max)} %) ` +
+    `of ${error.byE0 ? 'E₀' : 'the run’s largest E'}, under ${run.config.integrator}.`;
+  deviationBox.textContent = dev
+    ? `${label}: largest deviation from an RK4 run of the same set-up: |Δx| = ${fmt(dev.dx)} m, |Δθ| = ${fmt(dev.dtheta)}°.`
+    : `${label}: ${REFERENCE.toUpperCase()} is the reference, so its deviation is 0 by definition.`;
+  for (const box of [driftBox, deviationBox]) {
+    box.dataset.end = String(end);
+    box.dataset.max = String(error.max);
+    box.dataset.dx = dev ? String(dev.dx) : '0';
+    box.dataset.dtheta = dev ? String(dev.dtheta) : '0';
+  }
+}
+
+/** The integrator-error instrument in `container`; `ctx.seek(t)` moves playback. */
+export function create(container, ctx) {
+  const section = panel(container, 'drift', 'Integrator error');
+  const plotBox = element(section, 'div', 'plot-drift', 'plot-box instrument-plot');
+  const stats = {
+    a: [element(section, 'p', 'drift-a', 'stat'), element(section, 'p', 'deviation-a', 'stat')],
+    b: [element(section, 'p', 'drift-b', 'stat stat-b'), element(section, 'p', 'deviation-b', 'stat stat-b')],
+  };
+  for (const box of stats.b) box.hidden = true;
+  const { plot, moveHead } = timePlot(
+    plotBox,
+    [line('energy error, run A (%)', '#e03131'), line('energy error, run B (%)', B_STROKE, { dash: B_DASH, show: false })],
+    'E − W_f + W_d − E₀ (%)',
+    'Energy error of the integrator (%) against Time t (s)',
+    ctx.seek,
+  );
+
+  return {
+    /** New runs: their error curves and statistics. */
+    update(a, b) {
+      const errA = energyError(a);
+      const errB = b && energyError(b);
+      setShow(plot, 2, Boolean(b));
+      plot.setData(overTime(a, [errA.series], b, [errB?.series], plot.width));
+      showStats(...stats.a, a, errA, deviation(a), 'Run A');
+      for (const box of stats.b) box.hidden = !b;
+      if (b) showStats(...stats.b, b, errB, deviation(b), 'Run B');
+      moveHead();
+    },
+    /** The playhead at time `t_s`. */
+    drawAt(t_s) {
+      moveHead(t_s);
+    },
+    /** For tests: the live plot. */
+    plots: () => ({ drift: plot }),
+  };
+}
