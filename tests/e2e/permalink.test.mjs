@@ -30,7 +30,8 @@ const STATE = {
   duration: 5,
   integrator: 'dopri5',
 };
-const DEGREES = new Set(['phase', 'theta0']);
+// Fields whose box shows degrees (or degrees per second) while the link holds radians.
+const DEGREES = new Set(['phase', 'theta0', 'thetadot0']);
 
 function query(state) {
   return `?${new URLSearchParams(Object.entries(state).map(([k, v]) => [k, String(v)]))}`;
@@ -206,7 +207,9 @@ test("compare mode's run B is in the link too, and its CSV is run B's rows", asy
     const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-csv-b')]);
     assert.equal(download.suggestedFilename(), 'cart-pendulum-B.csv');
     const { readFile } = await import('node:fs/promises');
-    const lines = (await readFile(await download.path(), 'utf8')).trimEnd().split('\n');
+    const [comment, ...lines] = (await readFile(await download.path(), 'utf8')).trimEnd().split('\n');
+    // The first line names B's config: it differs from A's in B's overrides.
+    for (const [field, value] of Object.entries(b.overrides)) assert.ok(comment.includes(`${field} = ${value}`), `${comment} names ${field}`);
     const rowsB = await page.evaluate(() => Array.from(window.cartPendulum.teaching.rowsB()));
     assert.equal(lines.length - 1, rowsB.length / 5);
     for (const i of [0, 1, 777, lines.length - 2]) {

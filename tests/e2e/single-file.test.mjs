@@ -82,7 +82,8 @@ test('the single file exports CSV and a GIF and reads permalinks, all offline', 
     assert.equal(await page.evaluate(() => window.cartPendulum.config().theta0), -1.0471975511965976);
 
     const [csv] = await Promise.all([page.waitForEvent('download'), page.click('#export-csv')]);
-    const lines = (await readFile(await csv.path(), 'utf8')).trimEnd().split('\n');
+    const [comment, ...lines] = (await readFile(await csv.path(), 'utf8')).trimEnd().split('\n');
+    assert.match(comment, /^# m1 = /);
     assert.equal(lines[0], 't,x,theta,xdot,thetadot,f,E');
     assert.equal(lines.length, 20002);
     assert.equal(Number(lines[1].split(',')[2]), -1.0471975511965976);
