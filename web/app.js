@@ -10,6 +10,7 @@ import { wireDrag } from './drag.js';
 import { mountInstruments } from './instruments/index.js';
 import { initPermalink, registerComparePart } from './permalink.js';
 import { initExport } from './export.js';
+import { fieldTable } from './fields.js';
 
 const DEG = 180 / Math.PI;
 // Wall-clock time one animation frame may advance; a tab coming back from the
@@ -242,6 +243,7 @@ function start(wasm) {
       // The soak test watches this: wasm memory only grows, so a leak shows as growth.
       wasmMemoryBytes: () => wasm.memory.buffer.byteLength,
       axisLabels: () => plots.axisLabels(),
+      fields: () => structuredClone(fieldTable()),
       redrawn: () => ({ ...redrawn }),
       plotData: () => ({ t: Array.from(plotData.t), x: Array.from(plotData.x), theta: Array.from(plotData.theta), f: Array.from(plotData.f) }),
       teaching: Object.freeze({

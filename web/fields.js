@@ -32,7 +32,7 @@ export function toSi(field, shown) {
 }
 
 /** True when the page shows `field` in another unit than the config holds (degrees). */
-export function isConverted(field) {
+function isConverted(field) {
   return (field.display?.scale ?? 1) !== 1;
 }
 

@@ -172,7 +172,6 @@ export function createPlots(onSeek) {
   });
 
   let time = 0;
-  let data = { t: empty[0], x: empty[1], theta: empty[1], f: empty[1] };
   let runB = null; // { t, x, theta, f } of compare mode's run B, or null
 
   function placeHeads() {
@@ -191,9 +190,8 @@ export function createPlots(onSeek) {
   for (const { box } of plots) resize.observe(box);
 
   return {
-    /** Replaces every curve (drawn thinned to the plot's width; `data()` keeps every sample). */
+    /** Replaces every curve (drawn thinned to the plot's width; the caller keeps every sample). */
     setData(t, x, thetaDeg, f) {
-      data = { t, x, theta: thetaDeg, f };
       const ys = [x, thetaDeg, f];
       const keys = ['x', 'theta', 'f'];
       plots.forEach(({ plot }, i) => {
@@ -224,9 +222,6 @@ export function createPlots(onSeek) {
     setTime(t) {
       time = t;
       placeHeads();
-    },
-    data() {
-      return data;
     },
     /** The live plots' axis labels, `[[x label, y label], …]`, as uPlot draws them. */
     axisLabels() {

@@ -52,7 +52,7 @@ export function boxSize(box, minHeight = 160) {
 }
 
 /** A time plot's size: the box's width, a fixed height (the legend goes below it). */
-export function timeSize(box) {
+function timeSize(box) {
   return { width: Math.max(200, Math.floor(box.getBoundingClientRect().width)), height: 260 };
 }
 
