@@ -264,7 +264,7 @@ impl Scene {
 
     /// Draws a wall spring (a zig-zag) from the canvas's left edge to the left side of a
     /// cart at `x` (m) with rod length `l` (m), at the cart's centre height; `ghost` draws
-    /// it in run B's dashed purple. Nothing when the cart's side is off the left edge.
+    /// it in run B's purple. Nothing when the cart's side is off the left edge.
     #[wasm_bindgen(js_name = drawSpring)]
     #[allow(clippy::too_many_arguments)]
     pub fn draw_spring(
@@ -281,7 +281,8 @@ impl Scene {
         let view = self.viewport(css_width, css_height);
         let g = self.geometry_for(l);
         let (end_x, y) = view.point(finite_or(x, 0.0) - g.cart_width / 2.0, g.pivot_height());
-        if !(end_x > 4.0) {
+        // `end_x` is finite (finite_or above), so this also covers a cart off the left edge.
+        if end_x <= 4.0 {
             return;
         }
         let amplitude = (g.cart_height * view.scale / 4.0).max(3.0);

@@ -5,7 +5,9 @@
 #![cfg(target_arch = "wasm32")]
 
 use cart_pendulum::{experiment, Config, Integrator, Waveform};
-use cart_pendulum_wasm::{default_config, integrators, limits, presets, Scene, Simulator};
+use cart_pendulum_wasm::{
+    default_config, integrators, limits, presets, Scene, SceneGeometry, Simulator,
+};
 use js_sys::{Array, Object, Reflect};
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
@@ -564,6 +566,80 @@ fn the_force_arrow_points_the_way_the_force_pushes_and_grows_with_it() {
         assert_eq!(at(probe) == ARROW, right, "f = {force}: right side");
         assert_eq!(at(-probe) == ARROW, left, "f = {force}: left side");
     }
+}
+
+/// Purple of run B's ghost (#9c36b5), seen through its 0.85 alpha over white.
+fn is_ghost_purple([r, g, b, _]: [u8; 4]) -> bool {
+    r > g + 40 && b > g + 60
+}
+
+#[wasm_bindgen_test]
+fn run_b_is_drawn_as_a_purple_ring_and_outline_over_run_a_by_the_same_scene() {
+    let scene = Scene::new(0.5, 0.0, 1.0, 0.0);
+    let (w, h) = (600.0, 400.0);
+    let ctx = canvas(600, 400, 1.0);
+    scene.draw(&ctx, w, h, 1.0, 0.0, 0.0, 0.0);
+    // B: a longer rod, swung left, at the other end of the range.
+    let (bx, btheta, bl) = (1.0, -core::f64::consts::FRAC_PI_2, 0.6);
+    scene.draw_ghost(&ctx, w, h, 1.0, bx, btheta, bl);
+    let s = scene.pixels_per_metre(w, h);
+    let gb = SceneGeometry::new(bl);
+    let pivot_y = gb.pivot_height();
+    let bob = scene.to_pixel(w, h, bx - bl, pivot_y);
+    let radius = (0.15 * bl / 4.0 * s).max(5.0);
+    // The ring's stroke is purple; inside it, off the (horizontal) rod, is left unfilled,
+    // and run A's bob is still black.
+    assert!(is_ghost_purple(pixel(&ctx, bob[0], bob[1] + radius)));
+    assert_eq!(pixel(&ctx, bob[0], bob[1] + radius / 2.0), WHITE);
+    let a_bob = scene.bob_pixel(w, h, 0.0, 0.0);
+    assert_eq!(pixel(&ctx, a_bob[0], a_bob[1]), BLACK);
+    // The cart outline's bottom-left corner (a dash starts there) is purple; inside is white.
+    let corner = scene.to_pixel(w, h, bx - gb.cart_width / 2.0, gb.wheel_diameter);
+    assert!(is_ghost_purple(pixel(
+        &ctx,
+        corner[0] + 1.0,
+        corner[1] - 1.0
+    )));
+    let inside = scene.to_pixel(
+        w,
+        h,
+        bx - gb.cart_width / 4.0,
+        pivot_y + gb.cart_height / 4.0,
+    );
+    assert_eq!(pixel(&ctx, inside[0], inside[1]), WHITE);
+}
+
+#[wasm_bindgen_test]
+fn a_wall_spring_zig_zags_from_the_left_edge_to_the_cart_and_is_left_out_off_screen() {
+    let scene = Scene::new(0.5, 0.0, 1.0, 0.0);
+    let g = scene.geometry();
+    let (w, h) = (600.0, 400.0);
+    let ctx = canvas(600, 400, 1.0);
+    scene.draw(&ctx, w, h, 1.0, 1.0, 0.0, 0.0);
+    scene.draw_spring(&ctx, w, h, 1.0, 1.0, 0.5, false);
+    let (end_x, y) = {
+        let p = scene.to_pixel(w, h, 1.0 - g.cart_width / 2.0, g.pivot_height());
+        (p[0], p[1])
+    };
+    // Along the cart's centre line the zig-zag crosses y at every half pitch: some pixel
+    // in each tenth of the span is drawn, and nothing right above the zig-zag is.
+    let amplitude = (g.cart_height * scene.pixels_per_metre(w, h) / 4.0).max(3.0);
+    for k in 0..10 {
+        let (from, to) = (end_x * f64::from(k) / 10.0, end_x * f64::from(k + 1) / 10.0);
+        let drawn = (from as u32..to as u32).any(|px| {
+            (-amplitude as i32..=amplitude as i32)
+                .any(|dy| pixel(&ctx, f64::from(px), y + f64::from(dy)) != WHITE)
+        });
+        assert!(drawn, "spring drawn between {from} and {to} px");
+    }
+    assert_eq!(pixel(&ctx, end_x / 2.0, y - amplitude - 4.0), WHITE);
+    // A cart whose left side is off the canvas has no spring to show.
+    let ctx = canvas(600, 400, 1.0);
+    let far = Scene::new(0.5, 50.0, 50.0, 0.0);
+    far.draw(&ctx, w, h, 1.0, 50.0, 0.0, 0.0);
+    far.draw_spring(&ctx, w, h, 1.0, -10.0, 0.5, false);
+    let left = far.to_pixel(w, h, 50.0, g.pivot_height());
+    assert_eq!(pixel(&ctx, 2.0, left[1]), WHITE);
 }
 
 #[wasm_bindgen_test]
