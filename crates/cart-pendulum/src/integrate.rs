@@ -10,7 +10,7 @@ use core::str::FromStr;
 /// How the equations of motion are stepped in time.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Integrator {
-    /// The report's scheme (SPEC "faithful" mode): `q̇ᵢ₊₁ = q̇ᵢ + q̈ᵢ Δt`,
+    /// The report's scheme (docs/physics.md, "the report's integrator"): `q̇ᵢ₊₁ = q̇ᵢ + q̈ᵢ Δt`,
     /// `qᵢ₊₁ = qᵢ + q̇ᵢ Δt + ½ q̈ᵢ Δt²`. First order; adds energy.
     SeedEuler,
     /// Symplectic Euler: velocity first, then position with the new velocity. First
@@ -43,12 +43,13 @@ impl Integrator {
         }
     }
 
-    /// Global order of accuracy in Δt (for dopri5, of the controlled solution).
-    pub const fn order(self) -> u32 {
+    /// The label the page's integrator menu shows.
+    pub const fn label(self) -> &'static str {
         match self {
-            Integrator::SeedEuler | Integrator::SemiImplicitEuler => 1,
-            Integrator::Rk4 => 4,
-            Integrator::Dopri5 => 5,
+            Integrator::SeedEuler => "Report's Euler (faithful)",
+            Integrator::SemiImplicitEuler => "Semi-implicit Euler",
+            Integrator::Rk4 => "RK4",
+            Integrator::Dopri5 => "Adaptive Dormand–Prince",
         }
     }
 }

@@ -48,7 +48,7 @@ fn mass_matrix_matches_equation_25_at_the_report_defaults() {
     let c = m.centrifugal_matrix(theta);
     assert_eq!(c.y_axis.x, -0.3 * 0.5 * theta.sin());
     assert_eq!((c.x_axis.x, c.x_axis.y, c.y_axis.y), (0.0, 0.0, 0.0));
-    let g = m.gravity_vector(theta);
+    let g = m.gravity_vector(DVec2::new(0.0, theta));
     assert_eq!(g, DVec2::new(0.0, 0.3 * 9.81 * 0.5 * theta.sin()));
 }
 
@@ -142,7 +142,7 @@ fn zero_gravity_and_zero_damping_are_valid_edges() {
     assert!(CartPendulum::new(p).is_ok());
 }
 
-/// The Lagrangian `L = K − U` of SPEC, written from the energies alone (no M, C, G), over
+/// The Lagrangian `L = K − U` of docs/physics.md, written from the energies alone (no M, C, G), over
 /// `v = [x, θ, ẋ, θ̇]`.
 fn lagrangian(m1: f64, m2: f64, l: f64, g: f64, v: [Dual2SVec64<4>; 4]) -> Dual2SVec64<4> {
     let [_x, th, xd, thd] = v;
@@ -219,7 +219,7 @@ proptest! {
         prop_assert!(close(h[(2, 3)], mm.y_axis.x, mass_scale, 1e-13));
         prop_assert!(close(h[(3, 2)], mm.x_axis.y, mass_scale, 1e-13));
         prop_assert!(close(h[(3, 3)], mm.y_axis.y, mass_scale, 1e-13));
-        let rest = m.centrifugal_matrix(s.q.y) * (s.qdot * s.qdot) + m.gravity_vector(s.q.y);
+        let rest = m.centrifugal_matrix(s.q.y) * (s.qdot * s.qdot) + m.gravity_vector(s.q);
         for row in 0..2 {
             let from_l = h[(2 + row, 0)] * s.qdot.x + h[(2 + row, 1)] * s.qdot.y - grad[row];
             let scale = m2 * l * (s.qdot.y * s.qdot.y + s.qdot.x.abs() * s.qdot.y.abs() + g) + 1e-12;
@@ -232,9 +232,9 @@ proptest! {
         (m1, m2, l, g, s) in params_and_state(), f in -100.0f64..100.0,
         b_cart in 0.0f64..5.0, b_pivot in 0.0f64..5.0
     ) {
-        let m = CartPendulum::new(Parameters { m1, m2, l, g, b_cart, b_pivot }).unwrap();
+        let m = CartPendulum::new(Parameters { m1, m2, l, g, b_cart, b_pivot, k_spring: 0.0 }).unwrap();
         let a = m.acceleration(&s, f);
-        // dE/dt = ∂E/∂q · q̇ + ∂E/∂q̇ · q̈, with E's gradient from SPEC's K and U.
+        // dE/dt = ∂E/∂q · q̇ + ∂E/∂q̇ · q̈, with E's gradient from docs/physics.md's K and U.
         let (th, xd, thd) = (s.q.y, s.qdot.x, s.qdot.y);
         let de_dtheta = -m2 * l * th.sin() * xd * thd + m2 * g * l * th.sin();
         let de_dxd = (m1 + m2) * xd + m2 * l * th.cos() * thd;
