@@ -74,7 +74,8 @@ test('energy readouts, bars and plot show the API energies at the playback time,
         ['momentum-a', p],
       ]) {
         const got = await shown(page, id);
-        assert.equal(got.exact, want, `${id} on preset ${n}`);
+        // `+ 0` turns −0 (G's k_spring·x with no spring and x < 0) into the 0 a page shows.
+        assert.equal(got.exact, want + 0, `${id} on preset ${n}`);
         close(got.text, want);
       }
       // The bar for E is as long, relative to its track, as E is relative to the run's largest energy.
@@ -306,7 +307,8 @@ test('equation (25) readout matches dynamicsAt at the playback time, with a resi
       ];
       for (const [id, want] of ids) {
         const got = await shown(page, id);
-        assert.equal(got.exact, want, `${id} on preset ${n}`);
+        // `+ 0` turns −0 (G's k_spring·x with no spring and x < 0) into the 0 a page shows.
+        assert.equal(got.exact, want + 0, `${id} on preset ${n}`);
         close(got.text, want);
       }
       assert.ok(Math.abs(d[14]) < 1e-12 && Math.abs(d[15]) < 1e-12, `residual ${d.slice(14)}`);

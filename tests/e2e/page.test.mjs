@@ -24,7 +24,7 @@ const LABELS = {
   integrator: 'Integrator',
   preset: 'Preset',
   dt: 'Time step Δt (s)',
-  duration: 'Duration (s)',
+  duration: 'Duration T (s)',
 };
 
 test('the page loads with no console error, no failed request, and its favicon, wasm and uPlot', async () => {

@@ -18,6 +18,7 @@ const STATE = {
   g: 9.7,
   b_cart: 0.05,
   b_pivot: 0.01,
+  k_spring: 12.5,
   amplitude: 1.5,
   frequency: 0.7,
   phase: 0.1 + 0.2,

@@ -125,7 +125,8 @@ impl Simulator {
     }
 
     /// Draws sample `index` of the last run (clamped to the run) into `ctx`, framed to the
-    /// whole run; see [`Scene::draw`] for the size arguments.
+    /// whole run, with the wall spring when `k_spring > 0`; see [`Scene::draw`] for the
+    /// size arguments.
     #[wasm_bindgen(js_name = drawFrame)]
     pub fn draw_frame(
         &self,
@@ -147,6 +148,11 @@ impl Simulator {
         let force = self.force_column().get(i).copied().unwrap_or(0.0);
         self.scene
             .draw(ctx, css_width, css_height, pixel_ratio, x, theta, force);
+        if self.config.params.k_spring > 0.0 {
+            let l = self.config.params.l;
+            self.scene
+                .draw_spring(ctx, css_width, css_height, pixel_ratio, x, l, false);
+        }
     }
 }
 
