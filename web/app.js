@@ -290,7 +290,7 @@ function start(wasm) {
   });
   // A link's state wins; without one, the report's experiment 2 under RK4 (the page's default).
   registerComparePart(compare);
-  const link = initPermalink({ apply: applyConfig, current: () => runA?.config });
+  const link = initPermalink({ apply: applyConfig, runA: () => runA });
   if (!link.restored) applyPreset(2);
   // The first scene is drawn; `cargo xtask bench` reads this against navigation start.
   performance.mark('cart-pendulum:first-frame');

@@ -234,12 +234,13 @@ async function copyLink(getConfig) {
 
 /**
  * Wires permalinks into the page. `apply(config)` makes a
- * (partial, already checked) config the running one; `current()` returns the running config.
+ * (partial, already checked) config the running one; `runA()` returns the page's run (or null).
  * Call after the page can run; returns true when the page's state came from the link, false
  * when there was none (the caller then shows its usual start). Call `changed()` whenever the
  * state changes; the URL follows shortly after.
  */
-export function initPermalink({ apply, current }) {
+export function initPermalink({ apply, runA }) {
+  const current = () => runA()?.config;
   const { config, notes, present, partValues } = decodeState(location.search);
   let restored = false;
   if (present) {

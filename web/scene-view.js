@@ -38,12 +38,10 @@ function maxForce(run) {
  */
 export function drawRun(ctx2d, scene, w, h, ratio, run, i, ghost = null) {
   const a = run.stateAtIndex(i);
-  scene.draw(ctx2d, w, h, ratio, a.x, a.theta, a.f);
-  if (hasSpring(run)) scene.drawSpring(ctx2d, w, h, ratio, a.x, run.config.l, false);
+  scene.draw(ctx2d, w, h, ratio, a.x, a.theta, a.f, hasSpring(run));
   if (!ghost) return;
   const b = ghost.run.stateAtIndex(ghost.i);
-  if (hasSpring(ghost.run)) scene.drawSpring(ctx2d, w, h, ratio, b.x, ghost.run.config.l, true);
-  scene.drawGhost(ctx2d, w, h, ratio, b.x, b.theta, ghost.run.config.l);
+  scene.drawGhost(ctx2d, w, h, ratio, b.x, b.theta, ghost.run.config.l, hasSpring(ghost.run));
 }
 
 /** Ticks on the track every "nice" fraction of the rod length, labelled in metres, so that

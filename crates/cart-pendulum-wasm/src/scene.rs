@@ -205,6 +205,7 @@ impl Scene {
     /// Draws one frame. `ctx` belongs to a canvas whose backing store is
     /// `cssWidth × pixelRatio` by `cssHeight × pixelRatio`; drawing happens in CSS pixels
     /// under a `pixelRatio` transform, so strokes land on device pixels and stay crisp.
+    /// `spring` draws the wall spring (a run with `k_spring > 0`); omitted, there is none.
     // Flat numbers, not an object, because the page calls this every animation frame.
     #[allow(clippy::too_many_arguments)]
     pub fn draw(
@@ -216,6 +217,7 @@ impl Scene {
         x: f64,
         theta: f64,
         force: f64,
+        spring: Option<bool>,
     ) {
         set_ratio(ctx, pixel_ratio);
         ctx.set_fill_style_str(BACKGROUND);
@@ -236,13 +238,15 @@ impl Scene {
         ctx.line_to(css_width, track_y);
         ctx.stroke();
 
-        Scene::draw_figure(ctx, &view, &self.geometry, x, theta, Figure::Solid);
+        let spring = spring.unwrap_or(false);
+        Scene::draw_figure(ctx, &view, &self.geometry, x, theta, Figure::Solid, spring);
         self.draw_force_arrow(ctx, &view, x, force);
     }
 
     /// Draws a second run's figure over a frame already drawn: compare mode's run B as a
-    /// dashed purple ghost (outline cart, dashed rod, ring bob, labelled "B"), with its own
-    /// rod length `l` (m) in this scene's framing. Same size arguments as [`Scene::draw`].
+    /// dashed purple ghost (outline cart, dashed rod, ring bob, labelled "B", its wall spring
+    /// if `spring`), with its own rod length `l` (m) in this scene's framing. Same size
+    /// arguments as [`Scene::draw`].
     #[wasm_bindgen(js_name = drawGhost)]
     #[allow(clippy::too_many_arguments)]
     pub fn draw_ghost(
@@ -254,54 +258,14 @@ impl Scene {
         x: f64,
         theta: f64,
         l: f64,
+        spring: Option<bool>,
     ) {
         set_ratio(ctx, pixel_ratio);
         let view = self.viewport(css_width, css_height);
         let g = self.geometry_for(l);
         let (x, theta) = (finite_or(x, 0.0), finite_or(theta, 0.0));
-        Scene::draw_figure(ctx, &view, &g, x, theta, Figure::Ghost);
-    }
-
-    /// Draws a wall spring (a zig-zag) from the canvas's left edge to the left side of a
-    /// cart at `x` (m) with rod length `l` (m), at the cart's centre height; `ghost` draws
-    /// it in run B's purple. Nothing when the cart's side is off the left edge.
-    #[wasm_bindgen(js_name = drawSpring)]
-    #[allow(clippy::too_many_arguments)]
-    pub fn draw_spring(
-        &self,
-        ctx: &CanvasRenderingContext2d,
-        css_width: f64,
-        css_height: f64,
-        pixel_ratio: f64,
-        x: f64,
-        l: f64,
-        ghost: bool,
-    ) {
-        set_ratio(ctx, pixel_ratio);
-        let view = self.viewport(css_width, css_height);
-        let g = self.geometry_for(l);
-        let (end_x, y) = view.point(finite_or(x, 0.0) - g.cart_width / 2.0, g.pivot_height());
-        // `end_x` is finite (finite_or above), so this also covers a cart off the left edge.
-        if end_x <= 4.0 {
-            return;
-        }
-        let amplitude = (g.cart_height * view.scale / 4.0).max(3.0);
-        let pitch = end_x / f64::from(2 * SPRING_ZIGS);
-        ctx.save();
-        ctx.set_stroke_style_str(if ghost { GHOST } else { SPRING });
-        ctx.set_line_width(2.0);
-        if ghost {
-            ctx.set_global_alpha(0.85);
-        }
-        ctx.begin_path();
-        ctx.move_to(0.0, y);
-        for k in 1..2 * SPRING_ZIGS {
-            let side = if k % 2 == 1 { -1.0 } else { 1.0 };
-            ctx.line_to(f64::from(k) * pitch, y + side * amplitude);
-        }
-        ctx.line_to(end_x, y);
-        ctx.stroke();
-        ctx.restore();
+        let spring = spring.unwrap_or(false);
+        Scene::draw_figure(ctx, &view, &g, x, theta, Figure::Ghost, spring);
     }
 }
 
@@ -309,6 +273,7 @@ impl Scene {
     /// One run's figure, as run A (wheels, filled cart, black bob, hinge pin) or as the
     /// ghost of run B (dashed purple outline and rod, a ring for the bob, labelled "B").
     /// `g` is that run's geometry: B may have another rod length than the framing's.
+    /// `spring` adds the wall spring, under the cart.
     fn draw_figure(
         ctx: &CanvasRenderingContext2d,
         view: &Viewport,
@@ -316,8 +281,12 @@ impl Scene {
         x: f64,
         theta: f64,
         style: Figure,
+        spring: bool,
     ) {
         let ghost = style == Figure::Ghost;
+        if spring {
+            Scene::draw_spring(ctx, view, g, x, style);
+        }
         let s = view.scale;
         let d = g.wheel_diameter;
         let line = if ghost { GHOST } else { OUTLINE };
@@ -390,6 +359,40 @@ impl Scene {
             let _ = ctx.arc(pivot_x, pivot_y, 3.0, 0.0, core::f64::consts::TAU);
             ctx.fill();
         }
+        ctx.restore();
+    }
+
+    /// A wall spring (a zig-zag) from the canvas's left edge to the left side of the cart at
+    /// `x` (m), at the cart's centre height; nothing when that side is off the left edge.
+    fn draw_spring(
+        ctx: &CanvasRenderingContext2d,
+        view: &Viewport,
+        g: &SceneGeometry,
+        x: f64,
+        style: Figure,
+    ) {
+        let (end_x, y) = view.point(x - g.cart_width / 2.0, g.pivot_height());
+        if end_x <= 4.0 {
+            return;
+        }
+        let amplitude = (g.cart_height * view.scale / 4.0).max(3.0);
+        let pitch = end_x / f64::from(2 * SPRING_ZIGS);
+        ctx.save();
+        if style == Figure::Ghost {
+            ctx.set_stroke_style_str(GHOST);
+            ctx.set_global_alpha(0.85);
+        } else {
+            ctx.set_stroke_style_str(SPRING);
+        }
+        ctx.set_line_width(2.0);
+        ctx.begin_path();
+        ctx.move_to(0.0, y);
+        for k in 1..2 * SPRING_ZIGS {
+            let side = if k % 2 == 1 { -1.0 } else { 1.0 };
+            ctx.line_to(f64::from(k) * pitch, y + side * amplitude);
+        }
+        ctx.line_to(end_x, y);
+        ctx.stroke();
         ctx.restore();
     }
 

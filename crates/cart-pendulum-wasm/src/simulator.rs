@@ -146,13 +146,17 @@ impl Simulator {
                 (r[1], r[2])
             });
         let force = self.force_column().get(i).copied().unwrap_or(0.0);
-        self.scene
-            .draw(ctx, css_width, css_height, pixel_ratio, x, theta, force);
-        if self.config.params.k_spring > 0.0 {
-            let l = self.config.params.l;
-            self.scene
-                .draw_spring(ctx, css_width, css_height, pixel_ratio, x, l, false);
-        }
+        let spring = self.config.params.k_spring > 0.0;
+        self.scene.draw(
+            ctx,
+            css_width,
+            css_height,
+            pixel_ratio,
+            x,
+            theta,
+            force,
+            Some(spring),
+        );
     }
 }
 

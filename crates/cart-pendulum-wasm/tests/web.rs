@@ -494,7 +494,7 @@ fn the_cart_and_wheels_sit_where_the_reports_drawing_code_puts_them() {
     assert_eq!(g.wheel_diameter, 0.0625);
     let (w, h, x, theta) = (600.0, 400.0, 0.1, 0.0);
     let ctx = canvas(600, 400, 1.0);
-    scene.draw(&ctx, w, h, 1.0, x, theta, 0.0);
+    scene.draw(&ctx, w, h, 1.0, x, theta, 0.0, None);
     let d = g.wheel_diameter;
     let at = |wx: f64, wy: f64| {
         let p = scene.to_pixel(w, h, wx, wy);
@@ -563,7 +563,7 @@ fn the_force_arrow_points_the_way_the_force_pushes_and_grows_with_it() {
     let probe = 0.3;
     for (force, right, left) in [(2.0, true, false), (-2.0, false, true), (0.5, false, false)] {
         let ctx = canvas(600, 400, 1.0);
-        scene.draw(&ctx, w, h, 1.0, 0.0, 0.0, force);
+        scene.draw(&ctx, w, h, 1.0, 0.0, 0.0, force, None);
         let at = |wx: f64| {
             let p = scene.to_pixel(w, h, wx, y);
             pixel(&ctx, p[0], p[1])
@@ -583,10 +583,10 @@ fn run_b_is_drawn_as_a_purple_ring_and_outline_over_run_a_by_the_same_scene() {
     let scene = Scene::new(0.5, 0.0, 1.0, 0.0);
     let (w, h) = (600.0, 400.0);
     let ctx = canvas(600, 400, 1.0);
-    scene.draw(&ctx, w, h, 1.0, 0.0, 0.0, 0.0);
+    scene.draw(&ctx, w, h, 1.0, 0.0, 0.0, 0.0, None);
     // B: a longer rod, swung left, at the other end of the range.
     let (bx, btheta, bl) = (1.0, -core::f64::consts::FRAC_PI_2, 0.6);
-    scene.draw_ghost(&ctx, w, h, 1.0, bx, btheta, bl);
+    scene.draw_ghost(&ctx, w, h, 1.0, bx, btheta, bl, None);
     let s = scene.pixels_per_metre(w, h);
     let gb = SceneGeometry::new(bl);
     let pivot_y = gb.pivot_height();
@@ -620,8 +620,7 @@ fn a_wall_spring_zig_zags_from_the_left_edge_to_the_cart_and_is_left_out_off_scr
     let g = scene.geometry();
     let (w, h) = (600.0, 400.0);
     let ctx = canvas(600, 400, 1.0);
-    scene.draw(&ctx, w, h, 1.0, 1.0, 0.0, 0.0);
-    scene.draw_spring(&ctx, w, h, 1.0, 1.0, 0.5, false);
+    scene.draw(&ctx, w, h, 1.0, 1.0, 0.0, 0.0, Some(true));
     let (end_x, y) = {
         let p = scene.to_pixel(w, h, 1.0 - g.cart_width / 2.0, g.pivot_height());
         (p[0], p[1])
@@ -641,10 +640,38 @@ fn a_wall_spring_zig_zags_from_the_left_edge_to_the_cart_and_is_left_out_off_scr
     // A cart whose left side is off the canvas has no spring to show.
     let ctx = canvas(600, 400, 1.0);
     let far = Scene::new(0.5, 50.0, 50.0, 0.0);
-    far.draw(&ctx, w, h, 1.0, 50.0, 0.0, 0.0);
-    far.draw_spring(&ctx, w, h, 1.0, -10.0, 0.5, false);
-    let left = far.to_pixel(w, h, 50.0, g.pivot_height());
+    far.draw(&ctx, w, h, 1.0, -10.0, 0.0, 0.0, Some(true));
+    let left = far.to_pixel(w, h, -10.0, g.pivot_height());
     assert_eq!(pixel(&ctx, 2.0, left[1]), WHITE);
+}
+
+#[wasm_bindgen_test]
+fn draw_frame_draws_the_wall_spring_only_for_a_run_with_one() {
+    let (w, h) = (600.0, 300.0);
+    // Left of the cart at its centre height, where only a spring can be.
+    let spring_pixels = |k_spring: f64| {
+        let config = obj(&[
+            ("k_spring", k_spring.into()),
+            ("x0", 0.5.into()),
+            ("amplitude", 0.0.into()),
+            ("duration", 0.01.into()),
+        ]);
+        let (sim, _) = run(config, JsValue::UNDEFINED);
+        let ctx = canvas(600, 300, 1.0);
+        sim.draw_frame(&ctx, 0.0, w, h, 1.0);
+        let scene = sim.scene();
+        let g = scene.geometry();
+        let end = scene.to_pixel(w, h, 0.5 - g.cart_width / 2.0, g.pivot_height());
+        let amplitude = (g.cart_height * scene.pixels_per_metre(w, h) / 4.0).max(3.0) as i32;
+        (1..end[0] as u32 - 1)
+            .filter(|&px| {
+                (-amplitude..=amplitude)
+                    .any(|dy| pixel(&ctx, f64::from(px), end[1] + f64::from(dy)) != WHITE)
+            })
+            .count()
+    };
+    assert_eq!(spring_pixels(0.0), 0);
+    assert!(spring_pixels(20.0) > 20);
 }
 
 #[wasm_bindgen_test]
@@ -655,7 +682,16 @@ fn drawing_with_nonsense_numbers_neither_traps_nor_throws() {
     sim.draw_frame(&ctx, 1e12, 100.0, 100.0, 1.0);
     sim.draw_frame(&ctx, f64::NAN, f64::NAN, -5.0, f64::INFINITY);
     let scene = Scene::new(f64::NAN, f64::INFINITY, -f64::INFINITY, f64::NAN);
-    scene.draw(&ctx, 0.0, 0.0, 0.0, f64::NAN, f64::NAN, f64::NAN);
+    scene.draw(
+        &ctx,
+        0.0,
+        0.0,
+        0.0,
+        f64::NAN,
+        f64::NAN,
+        f64::NAN,
+        Some(true),
+    );
     assert!(scene.l() > 0.0);
     assert_module_still_works();
 }
