@@ -24,13 +24,14 @@
 //! sim.divergenceMessage();       // "the integrator diverged at t = … s; lower Δt or choose RK4" or undefined
 //! sim.config();                  // the full resolved config, same shape as the input
 //! sim.scene();                   // Scene framed to the whole last run
-//! sim.drawFrame(ctx, i, cssWidth, cssHeight, devicePixelRatio); // draws sample i of the last run
+//! sim.drawFrame(ctx, i, cssWidth, cssHeight, devicePixelRatio); // draws sample i of the last run (its spring too)
 //! sim.energies();              // Float64Array, rows [K, U, E, p, W_f, W_d] (J, J, J, kg·m/s, J, J) per sample
 //! sim.reversals();             // Float64Array: times (s) where ẋ changes sign (zeros skipped)
 //! sim.dynamicsAt(i);           // Float64Array(16) at sample i: M (4, row-major), C (4), G (2), q̈ (2), τ (2), residual (2)
 //!
 //! const scene = new Scene(l, xMin, xMax, forceMax);
-//! scene.draw(ctx, cssWidth, cssHeight, devicePixelRatio, x, theta, force);
+//! scene.draw(ctx, cssWidth, cssHeight, devicePixelRatio, x, theta, force, spring);  // spring optional: wall spring
+//! scene.drawGhost(ctx, cssWidth, cssHeight, devicePixelRatio, x, theta, l, spring); // run B over it, dashed purple
 //! scene.bobPixel(cssWidth, cssHeight, x, theta);   // Float64Array [px, py] in CSS pixels
 //! scene.toPixel(cssWidth, cssHeight, wx, wy);      // any world point (m) to CSS pixels
 //! scene.pixelsPerMetre(cssWidth, cssHeight);
