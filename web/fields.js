@@ -52,9 +52,8 @@ function valueText(field, value) {
   return unit === '°' ? `${shown}°` : `${shown} ${unit}`;
 }
 
-/** "m₂ = 0.3 kg" (compare mode's "differs in" line), "integrator: RK4" for a choice. */
+/** "m₂ = 0.3 kg", "integrator = RK4": one field's value as compare mode's "differs in" line names it. */
 export function describeValue(field, value) {
-  if (field.kind === 'choice' && field.name === 'integrator') return `${field.symbol}: ${valueText(field, value)}`;
   return `${field.symbol} = ${valueText(field, value)}`;
 }
 
