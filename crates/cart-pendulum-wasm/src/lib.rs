@@ -90,10 +90,7 @@ mod theory;
 pub use output::{default_config, fields, integrators, limits, presets};
 pub use scene::{Scene, SceneGeometry};
 pub use simulator::{Simulator, DYNAMICS_LEN, ENERGY_ROW};
-pub use theory::{
-    convergence, equation_terms, linear_response, linearize, newton_forces, stroboscope,
-    NEWTON_ROW, STATE_ROW, TERMS_ROW,
-};
+pub use theory::{convergence, linearize, NEWTON_ROW, TERMS_ROW};
 
 use wasm_bindgen::prelude::*;
 

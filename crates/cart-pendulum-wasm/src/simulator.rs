@@ -9,6 +9,7 @@ use wasm_bindgen::prelude::*;
 use web_sys::CanvasRenderingContext2d;
 
 mod instruments;
+mod theory;
 pub use instruments::{DYNAMICS_LEN, ENERGY_ROW};
 
 /// Numbers per row: `t, x, θ, ẋ, θ̇`.

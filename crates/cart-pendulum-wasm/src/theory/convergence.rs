@@ -19,8 +19,6 @@ extern "C" {
 struct Row {
     integrator: &'static str,
     dt: f64,
-    /// `finished`, `diverged`, `no_reference` or `too_short`.
-    outcome: &'static str,
     error_x: Option<f64>,
     error_theta: Option<f64>,
     /// The largest of the four end-state errors (m, rad, m/s, rad/s): what the slope fits.
@@ -65,26 +63,21 @@ pub fn convergence(
             let start = now_ms();
             let point = lab.point(integrator, i);
             let ms = now_ms() - start;
-            let (outcome, errors, diverged_at) = match point.outcome {
+            let (errors, diverged_at) = match point.outcome {
                 Outcome::Finished {
                     error_x_m,
                     error_theta_rad,
                     energy_error_j,
                     ..
-                } => (
-                    "finished",
-                    Some([error_x_m, error_theta_rad, energy_error_j]),
-                    None,
-                ),
-                Outcome::Diverged { at_s } => ("diverged", None, Some(at_s)),
-                Outcome::NoReference => ("no_reference", None, None),
-                Outcome::TooShort => ("too_short", None, None),
+                } => (Some([error_x_m, error_theta_rad, energy_error_j]), None),
+                Outcome::Diverged { at_s } => (None, Some(at_s)),
+                // The reference failed, or the run is shorter than this Δt: no point, no time.
+                Outcome::NoReference | Outcome::TooShort => (None, None),
             };
             let error = |k: usize| errors.map(|e| e[k]);
             rows.push(Row {
                 integrator: integrator.name(),
                 dt: point.dt_s,
-                outcome,
                 error_x: error(0),
                 error_theta: error(1),
                 error_state: point.state_error(),
