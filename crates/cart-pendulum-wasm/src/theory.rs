@@ -47,14 +47,13 @@ struct LinearizationView {
     eigenvalues: [[f64; 2]; 4],
     frequencies: Vec<f64>,
     periods: Vec<f64>,
-    damping_ratios: Vec<f64>,
     unstable: Option<f64>,
 }
 
 /// The linearisation of `config`'s system about `about` (`"down"`: θ = 0, `"up"`: θ = π):
 /// `{ equilibrium, a: Float64Array(16) row-major, b: Float64Array(4), eigenvalues:
 /// [[re, im] ×4] sorted by real part then imaginary part, frequencies (rad/s, Im λ of each
-/// oscillatory mode, slowest first), periods (s), damping_ratios (ζ = −Re λ/|λ|), unstable
+/// oscillatory mode, slowest first), periods (s), unstable
 /// (the largest positive real part, 1/s, or null) }`. State `(x, θ − θ_eq, ẋ, θ̇)`.
 #[wasm_bindgen]
 pub fn linearize(
@@ -71,7 +70,6 @@ pub fn linearize(
         eigenvalues: lin.eigenvalues.map(|z| [z.re, z.im]),
         frequencies: modes.iter().map(|m| m.omega_rad_s).collect(),
         periods: modes.iter().map(|m| m.period_s).collect(),
-        damping_ratios: modes.iter().map(|m| m.damping_ratio).collect(),
         unstable: lin.unstable_eigenvalue(),
     };
     let out = to_js(&view);
@@ -90,6 +88,4 @@ pub(crate) struct LinearResponseView {
     pub(crate) max_dx_at: f64,
     pub(crate) max_dtheta: f64,
     pub(crate) max_dtheta_at: f64,
-    // A count as a float: serialising a u64 would link integer formatting for its error path.
-    pub(crate) samples: f64,
 }

@@ -7,10 +7,7 @@ use cart_pendulum::{
     AmplitudeRow, CartPendulum, Config, EquationTerms, Equilibrium, Forcing, LinearDifference,
     LinearResponse, Linearization, NewtonForces, Stroboscope, AMPLITUDE_DEMO_THETA0_RAD,
 };
-use cart_pendulum_wasm::{
-    convergence, equation_terms, linear_response, linearize, newton_forces, stroboscope,
-    NEWTON_ROW, STATE_ROW, TERMS_ROW,
-};
+use cart_pendulum_wasm::{convergence, linearize, Simulator, NEWTON_ROW, TERMS_ROW};
 use js_sys::{Array, Float64Array, Object, Reflect};
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
@@ -54,6 +51,13 @@ fn floats(v: &JsValue) -> Vec<f64> {
 
 fn bits(v: &[f64]) -> Vec<u64> {
     v.iter().map(|x| x.to_bits()).collect()
+}
+
+/// A `Simulator` for `config` after its run.
+fn ran(config: JsValue) -> Simulator {
+    let mut sim = Simulator::new(Some(config)).unwrap();
+    sim.run(None).unwrap();
+    sim
 }
 
 fn error_field(e: JsValue) -> String {
@@ -135,22 +139,27 @@ fn a_bad_equilibrium_name_or_config_throws_an_error_naming_the_field() {
         error_field(linearize(bad.clone(), "down".into()).unwrap_err()),
         "m1"
     );
-    assert_eq!(error_field(convergence(bad.clone()).unwrap_err()), "m1");
-    assert_eq!(error_field(newton_forces(bad.clone()).unwrap_err()), "m1");
-    assert_eq!(error_field(stroboscope(bad).unwrap_err()), "m1");
+    assert_eq!(error_field(convergence(bad).unwrap_err()), "m1");
     let typo = obj(&[("k_sprung", 1.0.into())]);
-    assert_eq!(error_field(equation_terms(typo).unwrap_err()), "k_sprung");
+    assert_eq!(error_field(convergence(typo).unwrap_err()), "k_sprung");
+    let sim = ran(JsValue::UNDEFINED);
+    for about in [JsValue::from_str("upright"), JsValue::NULL] {
+        assert_eq!(
+            error_field(sim.linear_response(about).unwrap_err()),
+            "about"
+        );
+    }
 }
 
 #[wasm_bindgen_test]
 fn the_linear_response_and_its_largest_difference_equal_the_cores() {
     let (js, config) = busy();
-    let out = linear_response(js, "down".into()).unwrap();
+    let out = ran(js).linear_response("down".into()).unwrap();
     let expected: Vec<f64> = LinearResponse::new(&config, Equilibrium::Down)
         .unwrap()
         .flat_map(|s| s.to_row())
         .collect();
-    assert_eq!(expected.len(), (config.steps() + 1) * STATE_ROW);
+    assert_eq!(expected.len(), (config.steps() + 1) * 5);
     assert_eq!(bits(&floats(&get(&out, "rows"))), bits(&expected));
     let d = LinearDifference::of(&config, Equilibrium::Down).unwrap();
     assert_eq!(
@@ -159,7 +168,6 @@ fn the_linear_response_and_its_largest_difference_equal_the_cores() {
     );
     assert_eq!(num(&out, "max_dtheta_at"), d.max_dtheta_at_s);
     assert_eq!(num(&out, "max_dx").to_bits(), d.max_dx_m.to_bits());
-    assert_eq!(num(&out, "samples") as usize, d.samples);
     assert!(get(&out, "diverged_at").is_null());
 }
 
@@ -179,7 +187,7 @@ fn the_linear_response_from_5_20_60_and_90_degrees_gives_the_cores_periods_and_g
             ("duration", 10.0.into()),
             ("theta0", theta0.into()),
         ]);
-        let out = linear_response(js, "down".into()).unwrap();
+        let out = ran(js).linear_response("down".into()).unwrap();
         let core = AmplitudeRow::of(&config, theta0).unwrap();
         assert_eq!(opt(&out, "period"), core.period_s);
         assert_eq!(opt(&out, "linear_period"), core.linear_period_s);
@@ -214,11 +222,9 @@ fn newtons_forces_and_the_terms_of_equation_25_are_the_cores_rows_per_sample() {
     let samples = config.steps() + 1;
     assert_eq!(newton.len(), samples * NEWTON_ROW);
     assert_eq!(terms.len(), samples * TERMS_ROW);
-    assert_eq!(
-        bits(&newton_forces(js.clone()).unwrap().to_vec()),
-        bits(&newton)
-    );
-    assert_eq!(bits(&equation_terms(js).unwrap().to_vec()), bits(&terms));
+    let sim = ran(js);
+    assert_eq!(bits(&sim.newton_forces()), bits(&newton));
+    assert_eq!(bits(&sim.equation_terms()), bits(&terms));
 }
 
 #[wasm_bindgen_test]
@@ -236,10 +242,10 @@ fn the_stroboscopic_section_is_the_cores_and_empty_without_a_forcing_frequency()
     for s in config.trajectory().unwrap() {
         strobe.push(s, |p| expected.extend_from_slice(&p.to_row()));
     }
-    assert_eq!(expected.len(), 7 * STATE_ROW);
-    assert_eq!(bits(&stroboscope(js).unwrap().to_vec()), bits(&expected));
+    assert_eq!(expected.len(), 7 * 5);
+    assert_eq!(bits(&ran(js).stroboscope()), bits(&expected));
     let still = obj(&[("frequency", 0.0.into())]);
-    assert_eq!(stroboscope(still).unwrap().length(), 0);
+    assert!(ran(still).stroboscope().is_empty());
 }
 
 #[wasm_bindgen_test]
@@ -274,7 +280,6 @@ fn convergence_rows_and_slopes_equal_the_cores_lab_and_a_diverged_run_has_no_err
                 energy_error_j,
                 ..
             } => {
-                assert_eq!(get(row, "outcome").as_string().unwrap(), "finished");
                 assert_eq!(opt(row, "error_x"), Some(error_x_m));
                 assert_eq!(opt(row, "error_theta"), Some(error_theta_rad));
                 assert_eq!(opt(row, "energy_error"), Some(energy_error_j));
@@ -282,7 +287,6 @@ fn convergence_rows_and_slopes_equal_the_cores_lab_and_a_diverged_run_has_no_err
             }
             Outcome::Diverged { at_s } => {
                 diverged += 1;
-                assert_eq!(get(row, "outcome").as_string().unwrap(), "diverged");
                 assert_eq!(opt(row, "diverged_at"), Some(at_s));
                 assert_eq!(opt(row, "error_x"), None);
                 assert_eq!(opt(row, "energy_error"), None);

@@ -71,7 +71,7 @@ impl Simulator {
     /// forcing and start: `{ rows: Float64Array [t, x, θ, ẋ, θ̇ …], diverged_at (s or null),
     /// period, linear_period (s or null: mean spacing of upward crossings of θ = θ_eq in the
     /// run and in the linear model, null before two), max_dx (m), max_dx_at (s), max_dtheta
-    /// (rad), max_dtheta_at (s), samples }`, the maxima being the largest gaps between the two
+    /// (rad), max_dtheta_at (s) }`, the maxima being the largest gaps between the two
     /// over the samples both have. The page's 5°/20°/60°/90° demonstration runs this with
     /// `theta0` set.
     #[wasm_bindgen(js_name = linearResponse)]
@@ -103,7 +103,6 @@ impl Simulator {
             max_dx_at: difference.max_dx_at_s,
             max_dtheta: difference.max_dtheta_rad,
             max_dtheta_at: difference.max_dtheta_at_s,
-            samples: difference.samples as f64,
         });
         // Setting a property on a fresh object cannot fail.
         let _ = Reflect::set(&out, &"rows".into(), &Float64Array::from(&rows[..]));

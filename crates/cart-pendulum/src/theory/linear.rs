@@ -57,8 +57,10 @@ impl Equilibrium {
 
     /// `θ − θ_eq` wrapped to `(−π, π]`: the linear model's angle coordinate.
     pub fn offset_rad(self, theta_rad: f64) -> f64 {
-        let d = libm::remainder(theta_rad - self.theta_rad(), TAU);
-        // remainder gives [−π, π]; −π and π are the same angle, keep the upper end.
+        let d = theta_rad - self.theta_rad();
+        // Nearest multiple of 2π off (round is linked anyway; libm's remainder costs ~0.3 KB
+        // of wasm). This gives [−π, π]; −π and π are the same angle, keep the upper end.
+        let d = d - TAU * libm::round(d / TAU);
         if d <= -PI {
             d + TAU
         } else {
