@@ -8,8 +8,13 @@ import * as drift from './drift.js';
 import * as phase from './phase.js';
 import * as dynamics from './dynamics.js';
 import * as reversals from './reversals.js';
+import * as linear from './linear.js';
+import * as newton from './newton.js';
+import * as terms from './terms.js';
+import * as convergence from './convergence.js';
+import * as strobe from './strobe.js';
 
-const INSTRUMENTS = [energy, drift, phase, dynamics, reversals];
+const INSTRUMENTS = [energy, drift, phase, dynamics, reversals, linear, newton, terms, convergence, strobe];
 
 /**
  * Builds every instrument into `container`. New runs are analysed in the next animation
