@@ -51,6 +51,24 @@ test('the linearisation shown is the API’s: the 1.2441 s hanging period, the u
   }
 });
 
+test('the overlay toggle draws the linear model on the page’s x(t) and θ(t) plots and takes it off again', async () => {
+  const page = await openReadyPage(browser());
+  try {
+    await selectPreset(page, 1);
+    const drawn = () => page.evaluate(() => Number(document.getElementById('linear-overlay').dataset.drawn ?? 0));
+    assert.equal(await drawn(), 0, 'off by default');
+    await page.locator('#linear-overlay').check();
+    await page.waitForFunction(() => Number(document.getElementById('linear-overlay').dataset.drawn) > 0);
+    // At most two points per pixel column of the plot, and at least one per column.
+    const width = await page.evaluate(() => window.cartPendulum.teaching.plotSeries()[0].t.length);
+    assert.ok((await drawn()) > 100, `${await drawn()} points for a ${width}-point plot`);
+    await page.locator('#linear-overlay').uncheck();
+    await page.waitForFunction(() => document.getElementById('linear-overlay').dataset.drawn === '0');
+  } finally {
+    await done(page);
+  }
+});
+
 test('the θ₀ sweep shows periods growing from 5° to 90°, each the API’s linearResponse of that free swing', async () => {
   const page = await openReadyPage(browser());
   try {

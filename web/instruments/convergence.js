@@ -6,13 +6,17 @@ import uPlot from '../vendor/uPlot.esm.js';
 import { convergence } from '../pkg/cart_pendulum_wasm.js';
 import { fmt, panel, element, axes, boxSize } from './kit.js';
 
+/** The plot's size: its box's width and a fixed height (the legend below would otherwise
+ * grow the box, and the plot with it, on every resize). */
+const size = (box) => ({ width: boxSize(box).width, height: 260 });
+
 const INTEGRATORS = ['seed-euler', 'semi-implicit-euler', 'rk4'];
 const STROKES = ['#e03131', '#1971c2', '#2f9e44'];
 
 function buildPlot(box) {
   return new uPlot(
     {
-      ...boxSize(box, 260),
+      ...size(box),
       legend: { show: true, live: false },
       cursor: { drag: { x: false, y: false } },
       scales: { x: { time: false, distr: 3 }, y: { distr: 3 } },
@@ -95,7 +99,7 @@ export function create(container) {
       }),
     );
   });
-  new ResizeObserver(() => plot.setSize(boxSize(plotBox, 260))).observe(plotBox);
+  new ResizeObserver(() => plot.setSize(size(plotBox))).observe(plotBox);
   return {
     /** New runs: the lab's last result no longer matches, until run again. */
     update(a) {

@@ -15,6 +15,61 @@ function out(parent, id, v, digits = fmt) {
   return el;
 }
 
+const OVERLAY_STROKE = '#e8590c';
+
+/**
+ * Draws the linear model's curve over the page's x(t) and θ(t) plots (ctx.plots) when the
+ * toggle is on: a uPlot draw hook per plot, clipped to the plot area, at most two points per
+ * pixel column. The plots' own data and autoscale are untouched.
+ */
+function overlayOn(pagePlots, overlay, toggle) {
+  const [xPlot, thetaPlot] = pagePlots.instances();
+  const draw = (u, ys) => {
+    if (!toggle.checked || !overlay.t) return;
+    const { ctx, bbox } = u;
+    const n = overlay.t.length;
+    const step = Math.max(1, Math.floor(n / (2 * bbox.width)));
+    const ratio = window.devicePixelRatio || 1;
+    ctx.save();
+    ctx.beginPath();
+    ctx.rect(bbox.left, bbox.top, bbox.width, bbox.height);
+    ctx.clip();
+    ctx.beginPath();
+    let drawn = 0;
+    let pen = false;
+    for (let i = 0; i < n; i += step) {
+      const y = ys()[i];
+      if (!Number.isFinite(y)) {
+        pen = false;
+        continue;
+      }
+      const px = u.valToPos(overlay.t[i], 'x', true);
+      const py = u.valToPos(y, 'y', true);
+      if (pen) ctx.lineTo(px, py);
+      else ctx.moveTo(px, py);
+      pen = true;
+      drawn++;
+    }
+    ctx.strokeStyle = OVERLAY_STROKE;
+    ctx.lineWidth = 2 * ratio;
+    ctx.setLineDash([6 * ratio, 4 * ratio]);
+    ctx.stroke();
+    ctx.restore();
+    toggle.dataset.drawn = String(drawn);
+  };
+  for (const [u, ys] of [
+    [xPlot, () => overlay.x],
+    [thetaPlot, () => overlay.thetaDeg],
+  ]) {
+    u.hooks.draw = [...(u.hooks.draw ?? []), (plot) => draw(plot, ys)];
+  }
+  return () => {
+    toggle.dataset.drawn = '0';
+    xPlot.redraw(false, false);
+    thetaPlot.redraw(false, false);
+  };
+}
+
 /** `{ linear, response }` for `run` about the hanging position. */
 function analyse(run) {
   return { down: linearize(run.config, 'down'), up: linearize(run.config, 'up'), response: run.sim.linearResponse('down') };
@@ -88,6 +143,13 @@ export function create(container, ctx) {
     'Pendulum angle of the run and of its linear model (°) against Time t (s)',
     ctx.seek,
   );
+  const label = element(section, 'label', '', 'toggle');
+  const toggle = element(label, 'input', 'linear-overlay', '');
+  toggle.type = 'checkbox';
+  label.append(' Overlay the linear model (dashed) on the x(t) and θ(t) plots');
+  const overlay = { t: null, x: null, thetaDeg: null };
+  const redrawPagePlots = ctx.plots ? overlayOn(ctx.plots, overlay, toggle) : () => {};
+  toggle.addEventListener('change', redrawPagePlots);
   const button = element(section, 'button', 'linear-sweep', '', 'Sweep θ₀ = 5°, 20°, 60°, 90° (free swing from rest)');
   button.type = 'button';
   const table = element(section, 'table', 'linear-sweep-table', 'sweep');
@@ -123,6 +185,14 @@ export function create(container, ctx) {
       const lin = new Float64Array(a.samples).fill(NaN);
       for (let i = 0; i < n; i++) lin[i] = rows[i * 5 + 2] * DEG;
       plot.setData(overTime(a, [a.column('theta', DEG), lin], null, [], plot.width));
+      overlay.t = new Float64Array(n);
+      overlay.x = new Float64Array(n);
+      for (let i = 0; i < n; i++) {
+        overlay.t[i] = rows[i * 5];
+        overlay.x[i] = rows[i * 5 + 1];
+      }
+      overlay.thetaDeg = lin;
+      redrawPagePlots();
       table.tBodies[0].replaceChildren();
       moveHead();
     },
