@@ -10,18 +10,18 @@
 //! # JS API
 //!
 //! ```js
-//! import init, { Simulator, Scene, presets, integrators, limits, defaultConfig }
+//! import init, { Simulator, Scene, fields, presets, integrators, limits, defaultConfig }
 //!   from "./pkg/cart_pendulum_wasm.js";
 //! await init();
 //!
 //! const sim = new Simulator({ m2: 1, waveform: "cos" }); // every field optional
 //! const rows = sim.run(20);      // Float64Array, rows [t, x, θ, ẋ, θ̇], one per Δt incl. t = 0
-//! sim.run();                     // uses config.duration (default 20 s)
+//! sim.run();                     // uses config.duration: run(d) stored d there, so 20 s again
 //! sim.rows();                    // Float64Array: copy of the last run's rows
 //! sim.forces();                  // Float64Array: f(t) (N) at each sample of the last run
 //! sim.sampleCount();             // rows in the last run
 //! sim.divergedAt();              // number (s) or undefined
-//! sim.divergenceMessage();       // "the integrator diverged at t = … s; lower Δt or choose RK4" or undefined
+//! sim.divergenceMessage();       // "the integrator diverged at t = … s; …" with advice, or undefined
 //! sim.config();                  // the full resolved config, same shape as the input
 //! sim.scene();                   // Scene framed to the whole last run
 //! sim.drawFrame(ctx, i, cssWidth, cssHeight, devicePixelRatio); // draws sample i of the last run (its spring too)
@@ -29,13 +29,14 @@
 //! sim.reversals();             // Float64Array: times (s) where ẋ changes sign (zeros skipped)
 //! sim.dynamicsAt(i);           // Float64Array(16) at sample i: M (4, row-major), C (4), G (2), q̈ (2), τ (2), residual (2)
 //!
-//! const scene = new Scene(l, xMin, xMax, forceMax);
+//! const scene = new Scene(l, xMin, xMax, forceMax); // getters scene.l, .xMin, .xMax, .forceMax
 //! scene.draw(ctx, cssWidth, cssHeight, devicePixelRatio, x, theta, force, spring);  // spring optional: wall spring
 //! scene.drawGhost(ctx, cssWidth, cssHeight, devicePixelRatio, x, theta, l, spring); // run B over it, dashed purple
 //! scene.bobPixel(cssWidth, cssHeight, x, theta);   // Float64Array [px, py] in CSS pixels
 //! scene.toPixel(cssWidth, cssHeight, wx, wy);      // any world point (m) to CSS pixels
 //! scene.pixelsPerMetre(cssWidth, cssHeight);
 //!
+//! fields();        // the field table: [{ name, symbol, label, meaning, group, unit, kind, default, … }]
 //! presets();       // [{ number, figure, label, lesson, config }] for experiments 1–4
 //! integrators();   // [{ name: "seed-euler", label: "Report's Euler (faithful)" }, …]
 //! limits();        // { m1: { field, meaning, unit, min, max, minExclusive, text }, … }
@@ -44,7 +45,7 @@
 //!
 //! ## Teaching instruments
 //!
-//! `energies()` integrates the force's work `W_f = ∫ f ẋ dt` and the damping loss
+//! `energies()` is the core's [`cart_pendulum::EnergyLedger`]: it integrates the force's work `W_f = ∫ f ẋ dt` and the damping loss
 //! `W_d = ∫ (b_cart ẋ² + b_pivot θ̇²) dt` on the samples with the trapezoidal rule, so
 //! `E − W_f + W_d − E₀` is the integrator's energy error (exactly 0 would be a perfect
 //! integrator; the report's Euler gains ~20 % of E₀ on experiment 1). `dynamicsAt(i)` gives
@@ -55,7 +56,7 @@
 //!
 //! Fields, all optional, SI units, radians, hertz; missing, `undefined` or `null` means the
 //! report's default ([`cart_pendulum::Config::default`]): `m1` (1 kg), `m2` (0.3 kg), `l`
-//! (0.5 m), `g` (9.81 m/s²), `b_cart` (0), `b_pivot` (0), `amplitude` (2 N), `frequency`
+//! (0.5 m), `g` (9.81 m/s²), `b_cart` (0), `b_pivot` (0), `k_spring` (0), `amplitude` (2 N), `frequency`
 //! (0.5 Hz), `phase` (0 rad), `waveform` (`"sin"` | `"cos"`), `x0`, `theta0`, `xdot0`,
 //! `thetadot0` (all 0), `dt` (0.001 s), `duration` (20 s), `integrator` (`"seed-euler"` |
 //! `"semi-implicit-euler"` | `"rk4"` | `"dopri5"`, default `"rk4"`).

@@ -96,8 +96,7 @@ fn publish(staging: &Path, dist: &Path, old: &Path) -> Result<()> {
 
 fn build_wasm(b: &Build) -> Result<()> {
     if !b.repo.has_wasm_crate() {
-        println!("note: crates/cart-pendulum-wasm does not exist yet; skipping the wasm build");
-        return Ok(());
+        bail!("crates/cart-pendulum-wasm is missing: there is no page without it");
     }
     wasm_pack(b.repo, &b.repo.wasm_crate(), &b.out.join("pkg"))
 }
@@ -133,10 +132,6 @@ fn wasm_pack(repo: &Repo, krate: &Path, out_dir: &Path) -> Result<()> {
 
 /// dist/cart-pendulum.html: the page with its CSS, JS and wasm inlined, for file://.
 fn build_single_file(b: &Build) -> Result<()> {
-    if !b.repo.has_wasm_crate() {
-        println!("note: no wasm crate, so no single file");
-        return Ok(());
-    }
     let scratch = b.repo.root.join("target/xtask/single-file");
     let html = single_file::build(b.repo, &b.out, &scratch)?;
     let path = b.out.join(SINGLE_FILE);
@@ -193,10 +188,6 @@ pub fn gzip_len(bytes: &[u8]) -> Result<u64> {
 }
 
 fn check_wasm_size(b: &Build) -> Result<()> {
-    if !b.repo.has_wasm_crate() {
-        println!("note: no wasm crate, so no wasm size to check");
-        return Ok(());
-    }
     check_size(&b.out, WASM_FILE, WASM_GZIP_LIMIT)?;
     check_size(&b.out, GIF_WASM_FILE, GIF_WASM_GZIP_LIMIT)
 }

@@ -45,6 +45,9 @@ enum Command {
         /// e.g. `--only e2e` to rerun the browser tests against the current dist/.
         #[arg(long, value_name = "TEXT")]
         only: Option<String>,
+        /// Run only the e2e files whose name contains this text, e.g. `--only e2e --e2e soak`.
+        #[arg(long, value_name = "TEXT")]
+        e2e: Option<String>,
     },
     /// Native and in-browser performance figures against their budgets; writes bench/RESULTS.md.
     Bench,
@@ -133,7 +136,12 @@ fn run(command: Command, repo: &Repo) -> Result<()> {
             server.wait();
             Ok(())
         }
-        Command::Test { only } => test::run(repo, only.as_deref()),
+        Command::Test { only, e2e } => {
+            if let Some(text) = e2e {
+                std::env::set_var(test::E2E_FILTER_VAR, text);
+            }
+            test::run(repo, only.as_deref())
+        }
         Command::Bench => bench::run(repo),
     }
 }

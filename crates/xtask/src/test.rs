@@ -34,6 +34,9 @@ const STEPS: &[Step] = &[
 /// The Chromium flags every browser run uses, kept once for the e2e tests, the bench and here.
 const CHROMIUM_FLAGS: &str = "tests/chromium-flags.json";
 
+/// Set by `cargo xtask test --e2e TEXT`: only e2e files whose name contains TEXT run.
+pub const E2E_FILTER_VAR: &str = "CART_PENDULUM_E2E";
+
 /// Per-test limit for e2e tests: generous for a page run on 2 cores, finite for a hang.
 const E2E_TEST_TIMEOUT: &str = "--test-timeout=180000";
 
@@ -85,8 +88,10 @@ fn clippy_native(repo: &Repo) -> Result<()> {
 fn clippy_wasm(repo: &Repo) -> Result<()> {
     for (package, dir) in repo.wasm_crates() {
         if !dir.join("Cargo.toml").is_file() {
-            println!("note: {} does not exist yet; skipping", dir.display());
-            continue;
+            bail!(
+                "{} is missing: the wasm crates are part of the project",
+                dir.display()
+            );
         }
         cmd::run(&mut cargo(
             repo,
@@ -184,20 +189,14 @@ fn webdriver_json(repo: &Repo) -> Result<PathBuf> {
 }
 
 fn test_wasm(repo: &Repo) -> Result<()> {
-    let crates: Vec<_> = repo
-        .wasm_crates()
-        .into_iter()
-        .filter(|(_, dir)| {
-            let found = dir.join("Cargo.toml").is_file() && has_wasm_tests(dir);
-            if !found {
-                println!(
-                    "note: {} has no wasm_bindgen_test tests; skipping",
-                    dir.display()
-                );
-            }
-            found
-        })
-        .collect();
+    let crates: Vec<_> = repo.wasm_crates().into_iter().collect();
+    // A wasm crate without wasm_bindgen_test tests means they were lost, not that none apply.
+    if let Some((_, dir)) = crates
+        .iter()
+        .find(|(_, dir)| !(dir.join("Cargo.toml").is_file() && has_wasm_tests(dir)))
+    {
+        bail!("{} has no wasm_bindgen_test tests", dir.display());
+    }
     if crates.is_empty() {
         return Ok(());
     }
@@ -257,14 +256,24 @@ fn e2e_files(dir: &Path) -> Vec<PathBuf> {
 }
 
 fn e2e(repo: &Repo) -> Result<()> {
-    let files = e2e_files(&repo.root.join("tests/e2e"));
+    let mut files = e2e_files(&repo.root.join("tests/e2e"));
     if files.is_empty() {
-        println!("note: no tests/e2e/*.test.mjs yet; skipping");
-        return Ok(());
+        bail!("no tests/e2e/*.test.mjs found: the browser tests are missing");
     }
-    if !repo.has_wasm_crate() {
-        println!("note: crates/cart-pendulum-wasm does not exist yet, so there is no page to test; skipping");
-        return Ok(());
+    // `--e2e soak` (CART_PENDULUM_E2E=soak) runs only the files whose name contains it.
+    if let Ok(text) = std::env::var(E2E_FILTER_VAR) {
+        files.retain(|f| {
+            f.file_name()
+                .is_some_and(|n| n.to_string_lossy().contains(&text))
+        });
+        if files.is_empty() {
+            bail!("no tests/e2e/*.test.mjs file name contains `{text}`");
+        }
+    }
+    // `--only e2e` on a fresh clone has no dist/ yet: build it rather than fail on a 404.
+    if !repo.dist().join("index.html").is_file() {
+        println!("dist/ is missing: building it first");
+        dist::run(repo)?;
     }
     let server = serve::start(
         &repo.dist(),
