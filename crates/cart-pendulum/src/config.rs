@@ -141,9 +141,12 @@ pub struct DivergenceAdvice {
 
 /// The samples of one run, `t = 0, Δt, …`, produced lazily.
 ///
-/// Stops early, at the last finite sample, when the state leaves
-/// ±[`DIVERGENCE_LIMIT`] or the adaptive step collapses; [`Trajectory::diverged_at`] then
-/// tells the time of the first bad step.
+/// Stops early, at the last good sample, when the run diverges: a state component is not
+/// finite or leaves ±[`DIVERGENCE_LIMIT`]; or, checked every 64 samples, the energy exceeds
+/// ten times what the start, the whole pendulum drop and the force's work bound `A ∫|ẋ| dt`
+/// could supply; or Dormand–Prince needs more than 500 step attempts for one output sample
+/// (a stiff set-up would otherwise freeze the page). [`Trajectory::diverged_at`] then tells
+/// the time of the first bad step, and [`Config::divergence_advice`] what to try.
 #[derive(Clone, Debug)]
 pub struct Trajectory {
     model: CartPendulum,
