@@ -78,13 +78,10 @@ test('the GIF decodes with a frame every 0.1 s of the run, delay 5 and an endles
     await page.waitForFunction(() => document.getElementById('export-gif-progress').value > 0);
     assert.equal(await page.locator('#export-gif-cancel').isVisible(), true);
     assert.equal(await page.locator('#export-gif').isDisabled(), true);
-    const frameGap = await page.evaluate(
-      () => new Promise((resolve) => {
-        const t0 = performance.now();
-        requestAnimationFrame(() => requestAnimationFrame(() => resolve(performance.now() - t0)));
-      }),
-    );
-    assert.ok(frameGap < 500, `two animation frames took ${frameGap} ms while encoding`);
+    // The page answers while it encodes (how fast is the bench's business, not a test's).
+    await page.locator('#m2-number').fill('0.5');
+    await page.locator('#m2-number').press('Enter');
+    await page.waitForFunction(() => window.cartPendulum.config().m2 === 0.5);
     const download = await downloading;
     assert.equal(download.suggestedFilename(), 'cart-pendulum.gif');
     const gif = parseGif(await readFile(await download.path()));
@@ -112,18 +109,18 @@ test('the GIF encoder is not loaded until asked for, and Cancel stops an export'
   try {
     const before = page.requestedUrls.map((u) => new URL(u).pathname);
     assert.ok(!before.some((p) => p.includes('gif')), before.join(', '));
-    let downloaded = false;
-    page.on('download', () => {
-      downloaded = true;
-    });
+    const downloads = [];
+    page.on('download', (d) => downloads.push(d.suggestedFilename()));
     await page.click('#export-gif');
     await page.waitForFunction(() => document.getElementById('export-gif-progress').value > 0);
     await page.click('#export-gif-cancel');
     await page.waitForFunction(() => document.getElementById('export-status').textContent === 'GIF export cancelled.');
     assert.equal(await page.locator('#export-gif').isEnabled(), true);
     assert.equal(await page.locator('#export-gif-cancel').isHidden(), true);
-    await page.waitForTimeout(300);
-    assert.equal(downloaded, false);
+    // No sleep to prove a negative: export again and wait for that GIF. Had the cancelled job
+    // gone on, its download (started earlier) would have come first, so there would be two.
+    await downloadOf(page, '#export-gif');
+    assert.deepEqual(downloads, ['cart-pendulum.gif']);
     assert.deepEqual(page.consoleErrors, []);
   } finally {
     await page.close();

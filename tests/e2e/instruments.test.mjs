@@ -79,8 +79,17 @@ test('energy readouts, bars and plot show the API energies at the playback time,
         close(got.text, want);
       }
       // The bar for E is as long, relative to its track, as E is relative to the run's largest energy.
-      const width = await page.evaluate(() => parseFloat(document.getElementById('energy-e-a-bar').style.width));
-      assert.ok(width > 0 && width <= 100, `E bar width ${width}%`);
+      const bar = await page.evaluate(() => {
+        const e = window.cartPendulum.simulator.energies();
+        // The bars share one scale: the largest |K|, |U|, |E|, |W_f|, |W_d| of the run.
+        let scale = 0;
+        for (let j = 0; j < e.length; j += 6) {
+          for (const c of [0, 1, 2, 4, 5]) scale = Math.max(scale, Math.abs(e[j + c]));
+        }
+        return { width: parseFloat(document.getElementById('energy-e-a-bar').style.width), scale };
+      });
+      // style.width keeps four decimals of the percentage.
+      close(bar.width, (100 * Math.abs(e)) / bar.scale, 0, 1e-3);
       // The energy plot draws the API's E: every plotted point is a sample's E, the run's
       // first, last, smallest and largest E among them; W_f is shown exactly when the force is on.
       const plot = await page.evaluate(() => {
@@ -437,7 +446,7 @@ test('a finger on a touch screen drags the bob to set θ₀ as the mouse does', 
   }
 });
 
-test('"Follow the cart" keeps the cart centred in a zoomed view that drag-to-set still maps', async () => {
+test('"Follow the cart" keeps the cart centred in a zoomed view, and drag-to-set maps in it', async () => {
   const page = await open();
   try {
     await selectPreset(page, 2);
@@ -464,8 +473,20 @@ test('"Follow the cart" keeps the cart centred in a zoomed view that drag-to-set
     await seek(page, 7);
     const later = await measure();
     close(later.pivot[0], later.w / 2, 0, 1);
+    // Drag-to-set maps in the zoomed view too: at t = 0, drag the bob to 45° below the hinge.
+    await seek(page, 0);
+    await page.locator('#scene').scrollIntoViewIfNeeded();
+    const box = await page.locator('#scene').boundingBox();
+    const start = await measure();
+    await page.mouse.move(box.x + start.bob[0], box.y + start.bob[1]);
+    await page.mouse.down();
+    await page.mouse.move(box.x + start.pivot[0] + 60, box.y + start.pivot[1] + 60, { steps: 4 });
+    await page.waitForFunction(() => Math.abs(window.cartPendulum.config().theta0 - Math.PI / 4) < 1e-12);
+    await page.mouse.up();
+    assert.equal(await page.locator('#theta0-number').inputValue(), '45');
     await page.locator('#follow-cart').uncheck();
-    await page.waitForFunction(() => window.cartPendulum.teaching.figurePixels().pivot[0] < document.getElementById('scene').clientWidth / 2);
+    await seek(page, 20);
+    await page.waitForFunction(() => window.cartPendulum.teaching.figurePixels().pivot[0] > document.getElementById('scene').clientWidth / 2);
   } finally {
     await done(page);
   }

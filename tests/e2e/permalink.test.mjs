@@ -137,12 +137,16 @@ test('a bad link opens with defaults for its bad fields and a note naming each',
 });
 
 test('fields fine alone but too many samples together drop the one the core names', async () => {
-  const page = await openReadyPage(browser(), '?dt=0.00001&duration=600');
+  // Each passes alone (200 001 and 600 001 samples); together they ask for 6 000 001, so
+  // the clash loop must drop the field the core names (duration) and keep dt.
+  const page = await openReadyPage(browser(), '?dt=0.0001&duration=600');
   try {
-    const text = (await page.locator('#permalink-note-list li').allTextContents()).join('\n');
-    assert.match(text, /duration|dt/);
+    const notes = await page.locator('#permalink-note-list li').allTextContents();
+    assert.equal(notes.length, 1, notes.join('\n'));
+    assert.match(notes[0], /^duration: “600” was ignored: .*at most 1000000/);
     const config = await page.evaluate(() => window.cartPendulum.config());
-    assert.ok(config.duration / config.dt <= 1_000_000);
+    assert.equal(config.dt, 0.0001);
+    assert.equal(config.duration, 20);
     assert.deepEqual(page.consoleErrors, []);
   } finally {
     await page.close();
