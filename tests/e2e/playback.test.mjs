@@ -126,42 +126,79 @@ test('Space plays and pauses, except while typing in a number box', async () => 
   }
 });
 
-test('playback at 4× covers more simulated time per frame than at ¼×', async () => {
-  const page = await open();
+/**
+ * A page whose animation frames and `performance.now()` are a fake clock the test advances
+ * (`window.fakeClock.frame(ms)` runs the queued frame callbacks at now + ms), so playback's
+ * simulated time per frame is exact, whatever the machine's frame rate.
+ */
+async function openWithFakeClock() {
+  const context = await browser().newContext();
+  await context.addInitScript(() => {
+    let now = 0;
+    let nextId = 1;
+    let queue = new Map();
+    performance.now = () => now;
+    window.requestAnimationFrame = (callback) => {
+      queue.set(nextId, callback);
+      return nextId++;
+    };
+    window.cancelAnimationFrame = (id) => queue.delete(id);
+    window.fakeClock = {
+      frame(ms) {
+        now += ms;
+        const due = queue;
+        queue = new Map();
+        for (const callback of due.values()) callback(now);
+      },
+    };
+  });
+  const page = await context.newPage();
+  await page.goto(new URL('', process.env.CART_PENDULUM_URL).href);
+  await page.waitForFunction(() => window.cartPendulum?.ready === true);
+  return { page, context };
+}
+
+test('playback advances speed × wall time per frame, and a long frame only by 0.1 s × speed', async () => {
+  const { page, context } = await openWithFakeClock();
   try {
-    const advance = async (speed) => {
+    const play = async (speed, frameMs, count) => {
       await page.locator('#reset').click();
       await page.locator('#speed').selectOption(speed);
       await page.locator('#play').click();
-      await frames(page, 20);
+      await page.evaluate(([ms, n]) => {
+        for (let k = 0; k < n; k++) window.fakeClock.frame(ms);
+      }, [frameMs, count]);
       await page.locator('#play').click();
       return page.evaluate(() => window.cartPendulum.playbackTime());
     };
-    const slow = await advance('0.25');
-    const fast = await advance('4');
-    assert.ok(slow > 0 && fast > 4 * slow, `¼×: ${slow} s, 4×: ${fast} s`);
-    // No frame advances more than 0.1 s of wall time × speed, so 20 frames at 4× stay under 8 s.
-    assert.ok(fast <= 20 * 0.1 * 4 + 1e-9, `4× advanced ${fast} s in 20 frames`);
+    // 20 frames of 16 ms: 0.32 s of wall time, so 0.08 s at ¼× and 1.28 s at 4×.
+    assert.ok(Math.abs((await play('0.25', 16, 20)) - 0.08) < 1e-9);
+    assert.ok(Math.abs((await play('4', 16, 20)) - 1.28) < 1e-9);
+    // A tab back from the background (a 5 s frame) moves only 0.1 s × speed, not to the end.
+    assert.ok(Math.abs((await play('4', 5000, 1)) - 0.4) < 1e-9);
   } finally {
-    await page.close();
+    await context.close();
   }
 });
 
 test('a run that reaches its end stops, and Play from the end starts again at t = 0', async () => {
-  const page = await open();
+  const { page, context } = await openWithFakeClock();
   try {
     await page.locator('#duration').fill('0.5');
-    await page.waitForFunction(() => window.cartPendulum.plotData().t.length === 501);
+    await page.locator('#duration').press('Enter');
+    await page.waitForFunction(() => window.cartPendulum.config().duration === 0.5);
     await page.locator('#speed').selectOption('4');
     await page.locator('#play').click();
-    await page.waitForFunction(() => window.cartPendulum.state().playing === false);
+    // 0.5 s at 4× is 0.125 s of wall time: eight 16 ms frames reach the end and stop there.
+    await page.evaluate(() => {
+      for (let k = 0; k < 8; k++) window.fakeClock.frame(16);
+    });
+    assert.equal(await page.evaluate(() => window.cartPendulum.state().playing), false);
     assert.equal(await page.locator('#readout-t').textContent(), '0.500');
-    // At ¼× the 0.5 s run takes 2 s to play, so the read below lands well before its end.
-    await page.locator('#speed').selectOption('0.25');
     await page.locator('#play').click();
-    const t = await page.evaluate(() => window.cartPendulum.playbackTime());
-    assert.ok(t < 0.5, `restarted at ${t}`);
+    assert.equal(await page.evaluate(() => window.cartPendulum.playbackTime()), 0);
+    assert.equal(await page.evaluate(() => window.cartPendulum.state().playing), true);
   } finally {
-    await page.close();
+    await context.close();
   }
 });
