@@ -46,6 +46,7 @@ mod forcing;
 mod integrate;
 mod presets;
 mod state;
+mod sweep;
 
 pub use analysis::{count_direction_reversals, EnergyLedger, EnergyRow, ReversalCounter};
 pub use config::{Config, Trajectory, DIVERGENCE_LIMIT, MAX_SAMPLES};
@@ -59,5 +60,10 @@ pub use forcing::{Forcing, Waveform};
 pub use integrate::{Dopri5Tolerances, Integrator};
 pub use presets::{experiment, Experiment, EXPERIMENT_NUMBERS};
 pub use state::{Sample, State};
+pub use sweep::{
+    linear_response, measure_run, natural_frequencies_hz, Axis, Grid, Measure, Measures,
+    MeasuresReducer, SweepError, BORDERLINE_MPS, CLOSEST_APPROACH_AFTER_S, MAX_AXES,
+    MAX_AXIS_COUNT, STEADY_STATE_FROM,
+};
 
 pub use glam::{DMat2, DVec2};
