@@ -3,6 +3,7 @@
 
 mod setup;
 mod simulate;
+mod sweep;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -19,6 +20,9 @@ struct Cli {
 enum Command {
     /// Run one simulation and write CSV `t,x,theta,xdot,thetadot` to stdout.
     Simulate(simulate::SimulateArgs),
+    /// Run the set-up over a grid of one or two fields (--over) and write CSV: the swept
+    /// fields, then one column per measure, one row per cell.
+    Sweep(sweep::SweepArgs),
 }
 
 /// Exit status for bad usage, as clap uses.
@@ -46,5 +50,6 @@ fn main() -> ExitCode {
     };
     match cli.command {
         Command::Simulate(args) => simulate::run(&args),
+        Command::Sweep(args) => sweep::run(&args),
     }
 }
