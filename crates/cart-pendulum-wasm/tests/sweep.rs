@@ -1,0 +1,297 @@
+//! The JS sweep API in a real browser: its cells are the core's to the bit, any subset is
+//! the same numbers as the whole, its CSV is the CLI's text, and bad grids throw `Error`s
+//! naming the field and its range without trapping the module.
+#![cfg(target_arch = "wasm32")]
+
+use cart_pendulum::{
+    linear_response, natural_frequencies_hz, Axis, Config, Grid, Measure, Parameters,
+};
+use cart_pendulum_wasm::{
+    linear_response_js, natural_frequencies, sweep_cells, sweep_grid, Simulator,
+};
+use js_sys::{Array, Object, Reflect};
+use wasm_bindgen::{JsCast, JsValue};
+use wasm_bindgen_test::*;
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+fn obj(fields: &[(&str, JsValue)]) -> JsValue {
+    let o = Object::new();
+    for (k, v) in fields {
+        Reflect::set(&o, &JsValue::from_str(k), v).unwrap();
+    }
+    o.into()
+}
+
+fn get(o: &JsValue, key: &str) -> JsValue {
+    Reflect::get(o, &JsValue::from_str(key)).unwrap()
+}
+
+fn axis(field: &str, start: f64, stop: f64, count: f64) -> JsValue {
+    obj(&[
+        ("field", field.into()),
+        ("start", start.into()),
+        ("stop", stop.into()),
+        ("count", count.into()),
+    ])
+}
+
+fn axes(list: &[JsValue]) -> JsValue {
+    list.iter().collect::<Array>().into()
+}
+
+const PI: f64 = std::f64::consts::PI;
+
+/// The grid of the committed CLI fixture (see the CLI's tests/sweep.rs for its command).
+fn fixture_grid_js() -> (JsValue, JsValue) {
+    let config = obj(&[("duration", 5.0.into()), ("theta0", 1e-9.into())]);
+    let grid = axes(&[
+        axis("amplitude", 0.0, 3.0, 4.0),
+        axis("phase", -PI, PI, 4.0),
+    ]);
+    (config, grid)
+}
+
+fn fixture_grid_core() -> Grid {
+    let base = Config {
+        duration: 5.0,
+        initial: cart_pendulum::State::new(0.0, 1e-9, 0.0, 0.0),
+        ..Config::default()
+    };
+    Grid::new(
+        base,
+        &[
+            Axis::new("amplitude", 0.0, 3.0, 4).unwrap(),
+            Axis::new("phase", -PI, PI, 4).unwrap(),
+        ],
+    )
+    .unwrap()
+}
+
+fn bits(v: &[f64]) -> Vec<u64> {
+    v.iter().map(|x| x.to_bits()).collect()
+}
+
+/// `value` as JavaScript's `String(value)` writes it.
+fn js_string(value: f64) -> String {
+    js_sys::Number::from(value).to_string_with_radix(10).unwrap().into()
+}
+
+/// The message of a thrown `Error`, and its `field`.
+fn thrown(result: Result<impl Sized, JsValue>) -> (String, String) {
+    let Err(error) = result else {
+        panic!("expected an Error")
+    };
+    assert!(error.is_instance_of::<js_sys::Error>());
+    let message = get(&error, "message").as_string().unwrap();
+    (
+        message,
+        get(&error, "field").as_string().unwrap_or_default(),
+    )
+}
+
+#[wasm_bindgen_test]
+fn every_cell_of_the_js_sweep_equals_the_core_sweep_to_the_bit() {
+    let (config, grid) = fixture_grid_js();
+    let js = sweep_cells(config, grid, 0.0, 16.0).unwrap();
+    let core = fixture_grid_core();
+    let expected: Vec<f64> = (0..16)
+        .flat_map(|k| core.run_cell(k).unwrap().to_array())
+        .collect();
+    assert_eq!(js.len(), 16 * Measure::ALL.len());
+    assert_eq!(bits(&js), bits(&expected));
+}
+
+#[wasm_bindgen_test]
+fn any_run_of_cells_is_the_same_numbers_as_that_slice_of_the_whole_grid() {
+    let (config, grid) = fixture_grid_js();
+    let whole = sweep_cells(config.clone(), grid.clone(), 0.0, 16.0).unwrap();
+    let n = Measure::ALL.len();
+    for (first, count) in [(0, 1), (5, 3), (15, 1), (16, 0)] {
+        let part = sweep_cells(config.clone(), grid.clone(), first as f64, count as f64).unwrap();
+        assert_eq!(
+            bits(&part),
+            bits(&whole[first * n..(first + count) * n]),
+            "{first}+{count}"
+        );
+    }
+}
+
+#[wasm_bindgen_test]
+fn the_csv_the_page_writes_from_the_js_sweep_is_the_clis_text() {
+    let (config, grid) = fixture_grid_js();
+    let info = sweep_grid(config.clone(), grid.clone()).unwrap();
+    let info_axes: Array = get(&info, "axes").into();
+    let measures: Array = get(&info, "measures").into();
+    let mut header: Vec<String> = info_axes
+        .iter()
+        .map(|a| get(&a, "field").as_string().unwrap())
+        .collect();
+    header.extend(
+        measures
+            .iter()
+            .map(|m| get(&m, "name").as_string().unwrap()),
+    );
+    let values: Vec<Vec<f64>> = info_axes
+        .iter()
+        .map(|a| {
+            Array::from(&get(&a, "values"))
+                .iter()
+                .map(|v| v.as_f64().unwrap())
+                .collect()
+        })
+        .collect();
+    let cells = get(&info, "cells").as_f64().unwrap() as usize;
+    let numbers = sweep_cells(config, grid, 0.0, cells as f64).unwrap();
+    let mut csv = header.join(",") + "\n";
+    for k in 0..cells {
+        let (i, j) = (k / values[1].len(), k % values[1].len());
+        let row: Vec<String> = [values[0][i], values[1][j]]
+            .into_iter()
+            .chain(
+                numbers[k * measures.length() as usize..][..measures.length() as usize]
+                    .iter()
+                    .copied(),
+            )
+            .map(js_string)
+            .collect();
+        csv += &(row.join(",") + "\n");
+    }
+    assert_eq!(csv, include_str!("data/sweep_amplitude_phase.csv"));
+}
+
+#[wasm_bindgen_test]
+fn the_grid_description_lists_the_exact_axis_values_and_the_measure_order() {
+    let info = sweep_grid(JsValue::UNDEFINED, axes(&[axis("m2", 0.1, 0.5, 5.0)])).unwrap();
+    assert_eq!(get(&info, "cells").as_f64(), Some(5.0));
+    let a = Array::from(&get(&info, "axes")).get(0);
+    let values: Vec<f64> = Array::from(&get(&a, "values"))
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    let core = Axis::new("m2", 0.1, 0.5, 5).unwrap();
+    assert_eq!(
+        bits(&values),
+        bits(&(0..5).map(|i| core.value(i)).collect::<Vec<_>>())
+    );
+    let names: Vec<String> = Array::from(&get(&info, "measures"))
+        .iter()
+        .map(|m| get(&m, "name").as_string().unwrap())
+        .collect();
+    let expected: Vec<&str> = Measure::ALL.iter().map(|m| m.name()).collect();
+    assert_eq!(names, expected);
+}
+
+#[wasm_bindgen_test]
+fn bad_grids_throw_errors_naming_the_field_and_range_and_the_module_keeps_working() {
+    let run = |grid: JsValue| thrown(sweep_cells(JsValue::UNDEFINED, grid, 0.0, 1.0));
+    let (m, f) = run(axes(&[axis("mass", 0.0, 1.0, 2.0)]));
+    assert!(
+        m.starts_with("grid axis 1: mass: unknown field; sweepable fields are m1, m2,"),
+        "{m}"
+    );
+    assert_eq!(f, "grid");
+    let (m, f) = run(axes(&[axis("m1", 0.0, 1.0, 2.0)]));
+    assert_eq!(
+        m,
+        "grid axis 1: m1 (cart mass) = 0 is out of range: allowed is 0 < m1 ≤ 1000 kg"
+    );
+    assert_eq!(f, "m1");
+    let (m, _) = run(axes(&[axis("m1", 1.0, 2.0, 4097.0)]));
+    assert_eq!(
+        m,
+        "grid axis 1: m1: count = 4097 is out of range: allowed is 1 ≤ count ≤ 4096"
+    );
+    let (m, _) = run(axes(&[axis("m1", 1.0, 2.0, 2.5)]));
+    assert_eq!(
+        m,
+        "grid axis 1: count = 2.5 is not a whole number: allowed is 1 ≤ count ≤ 4096"
+    );
+    let (m, _) = run(axes(&[
+        axis("m1", 1.0, 2.0, 2.0),
+        axis("phase", 0.0, 9.0, 2.0),
+    ]));
+    assert!(
+        m.starts_with("grid axis 2: phase (force phase) = 9 is out of range"),
+        "{m}"
+    );
+    let three = axis("m1", 1.0, 2.0, 2.0);
+    let (m, _) = run(axes(&[three.clone(), three.clone(), three]));
+    assert_eq!(m, "3 axes given: a sweep has 1 or 2 (one per swept field)");
+    let (m, _) = run(axes(&[]));
+    assert_eq!(m, "0 axes given: a sweep has 1 or 2 (one per swept field)");
+    let (m, _) = run(axes(&[obj(&[("field", "m1".into())])]));
+    assert!(
+        m.starts_with("grid axis 1: must be { field, start, stop, count }"),
+        "{m}"
+    );
+    let (m, _) = run(JsValue::from_str("m1=1:2:3"));
+    assert!(m.starts_with("grid must be an array"), "{m}");
+    // The config is read as the Simulator reads it.
+    let (m, f) = thrown(sweep_cells(
+        obj(&[("m2", (-1.0).into())]),
+        axes(&[axis("m1", 1.0, 2.0, 2.0)]),
+        0.0,
+        1.0,
+    ));
+    assert!(
+        m.starts_with("m2 (pendulum mass) = -1 is out of range"),
+        "{m}"
+    );
+    assert_eq!(f, "m2");
+    // Cells outside the grid, and a count past what is left of it.
+    let grid = || axes(&[axis("m1", 1.0, 2.0, 4.0)]);
+    let (m, f) = thrown(sweep_cells(JsValue::UNDEFINED, grid(), 5.0, 1.0));
+    assert_eq!(
+        (m.as_str(), f.as_str()),
+        (
+            "firstCell = 5 is out of range: allowed is a whole number 0 ≤ firstCell ≤ 4",
+            "firstCell"
+        )
+    );
+    let (m, _) = thrown(sweep_cells(JsValue::UNDEFINED, grid(), 2.0, 3.0));
+    assert_eq!(
+        m,
+        "count = 3 is out of range: allowed is a whole number 0 ≤ count ≤ 2"
+    );
+    let (m, _) = thrown(sweep_cells(JsValue::UNDEFINED, grid(), f64::NAN, 1.0));
+    assert!(m.starts_with("firstCell = NaN is out of range"), "{m}");
+    // Nothing above trapped the module.
+    let mut sim = Simulator::new(Some(obj(&[("duration", 0.05.into())]))).unwrap();
+    assert_eq!(sim.run(None).unwrap().length(), 51 * 5);
+    assert_eq!(
+        sweep_cells(JsValue::UNDEFINED, grid(), 3.0, 1.0)
+            .unwrap()
+            .len(),
+        7
+    );
+}
+
+#[wasm_bindgen_test]
+fn the_linear_prediction_and_natural_frequencies_are_the_cores() {
+    let config = obj(&[
+        ("b_cart", 0.5.into()),
+        ("b_pivot", 0.02.into()),
+        ("k_spring", 20.0.into()),
+        ("amplitude", 0.1.into()),
+    ]);
+    let params = Parameters {
+        b_cart: 0.5,
+        b_pivot: 0.02,
+        k_spring: 20.0,
+        ..Parameters::default()
+    };
+    let nus = [0.05, 0.5, 0.8, 3.0];
+    let js = linear_response_js(config.clone(), &nus).unwrap();
+    let core: Vec<f64> = nus
+        .iter()
+        .flat_map(|&nu| linear_response(&params, 0.1, nu))
+        .collect();
+    assert_eq!(bits(&js), bits(&core));
+    assert_eq!(
+        bits(&natural_frequencies(config).unwrap()),
+        bits(&natural_frequencies_hz(&params))
+    );
+    let (m, _) = thrown(natural_frequencies(obj(&[("l", 0.0.into())])));
+    assert!(m.starts_with("l (rod length) = 0 is out of range"), "{m}");
+}
