@@ -3,7 +3,7 @@
 
 use crate::setup::SetupArgs;
 use crate::USAGE_ERROR;
-use cart_pendulum::{Axis, Grid, Measure, Measures, MAX_AXIS_COUNT};
+use cart_pendulum::{Axis, Grid, Measure, Measures};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
@@ -48,9 +48,8 @@ fn parse_axis(text: &str) -> Result<Axis, String> {
             .map_err(|_| format!("{what} {part:?} is not a number"))
     };
     let (start, stop) = (number(start, "START")?, number(stop, "STOP")?);
-    let count = count.trim().parse::<usize>().map_err(|_| {
-        format!("COUNT {count:?} is not a whole number: allowed is 1 ≤ count ≤ {MAX_AXIS_COUNT}")
-    })?;
+    // The core checks that it is a whole number in range, with the JS API's message.
+    let count = number(count, "COUNT")?;
     Axis::new(name, start, stop, count).map_err(|e| match e {
         cart_pendulum::SweepError::UnknownField => format!("{name}: {e}"),
         _ => e.to_string(),

@@ -66,8 +66,8 @@ fn a_two_axis_sweep_writes_every_cell_last_axis_fastest_with_the_librarys_measur
     let grid = Grid::new(
         base,
         &[
-            Axis::new("amplitude", 0.0, 4.0, 3).unwrap(),
-            Axis::new("phase", 0.0, FRAC_PI_2, 2).unwrap(),
+            Axis::new("amplitude", 0.0, 4.0, 3.0).unwrap(),
+            Axis::new("phase", 0.0, FRAC_PI_2, 2.0).unwrap(),
         ],
     )
     .unwrap();
@@ -121,7 +121,7 @@ fn measure_picks_and_orders_the_columns_and_a_one_axis_sweep_has_one_value_colum
             duration: 2.0,
             ..Config::default()
         },
-        &[Axis::new("m2", 0.1, 0.5, 5).unwrap()],
+        &[Axis::new("m2", 0.1, 0.5, 5.0).unwrap()],
     )
     .unwrap();
     for (k, row) in rows.iter().enumerate() {
@@ -177,12 +177,13 @@ fn every_bad_over_is_one_line_naming_it_with_exit_2_and_nothing_on_stdout() {
     let cases: &[(&[&str], &str)] = &[
         (&["--over", "mass=1:2:3"], "mass: unknown field; sweepable fields are m1, m2, l, g, b_cart, b_pivot, k_spring, amplitude, frequency, phase, x0, theta0, xdot0, thetadot0, dt, duration"),
         (&["--over", "waveform=1:2:3"], "waveform is chosen by name and cannot be swept"),
-        (&["--over", "m1=1:2:0"], "m1: count = 0 is out of range: allowed is 1 ≤ count ≤ 4096"),
-        (&["--over", "m1=1:2:4097"], "m1: count = 4097 is out of range: allowed is 1 ≤ count ≤ 4096"),
-        (&["--over", "m1=1:2:-1"], "COUNT \"-1\" is not a whole number: allowed is 1 ≤ count ≤ 4096"),
+        (&["--over", "m1=1:2:0"], "m1: count = 0 is out of range: allowed is a whole number 1 ≤ count ≤ 4096"),
+        (&["--over", "m1=1:2:4097"], "m1: count = 4097 is out of range: allowed is a whole number 1 ≤ count ≤ 4096"),
+        (&["--over", "m1=1:2:-1"], "m1: count = -1 is out of range: allowed is a whole number 1 ≤ count ≤ 4096"),
         (&["--over", "m1=0:2:3"], "m1 (cart mass) = 0 is out of range: allowed is 0 < m1 ≤ 1000 kg"),
         (&["--over", "phase=0:7:3"], "phase (force phase) = 7 is out of range: allowed is -6.283185307179586 ≤ phase ≤ 6.283185307179586 rad"),
         (&["--over", "m1=1:x:3"], "STOP \"x\" is not a number"),
+        (&["--over", "m1=1:2:2.5"], "m1: count = 2.5 is out of range: allowed is a whole number 1 ≤ count ≤ 4096"),
         (&["--over", "m1:1:2:3"], "expected FIELD=START:STOP:COUNT"),
         (&["--over", "m1=1:2:2", "--over", "m2=1:2:2", "--over", "l=1:2:2"], "error: --over: 3 axes given: a sweep has 1 or 2 (one per swept field)"),
         (&["--over", "m1=1:2:2", "--over", "m1=1:3:2"], "error: --over: m1 is swept twice"),

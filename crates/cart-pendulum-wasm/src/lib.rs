@@ -90,7 +90,7 @@ pub use output::{default_config, fields, integrators, limits, presets};
 pub use scene::{Scene, SceneGeometry};
 pub use simulator::{Simulator, DYNAMICS_LEN, ENERGY_ROW};
 pub use sweep::{
-    linear_response_js, natural_frequencies, sweep_cells, sweep_grid, MAX_CELLS_PER_CALL,
+    linear_response_js, natural_frequencies, sweep_cells, sweep_measures, MAX_CELLS_PER_CALL,
 };
 
 use wasm_bindgen::prelude::*;

@@ -5,9 +5,9 @@
 use crate::input::{config_error, field_error, parse_config};
 use crate::text::push_number;
 use cart_pendulum::{
-    linear_response, natural_frequencies_hz, Axis, Grid, Measure, SweepError, MAX_AXIS_COUNT,
+    linear_response, natural_frequencies_hz, Axis, Grid, Measure, SweepError, MAX_AXES,
 };
-use serde::ser::{Serialize, SerializeStruct, Serializer};
+use core::fmt;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
@@ -15,53 +15,51 @@ use wasm_bindgen::JsCast;
 /// one call blocks a worker, whatever the grid's size.
 pub const MAX_CELLS_PER_CALL: usize = 65_536;
 
-/// The sweep's error as a JS `Error` whose `field` is the field at fault (or `grid`).
-fn sweep_error(error: SweepError, prefix: &str) -> JsValue {
-    let mut message = String::from(prefix);
-    // Writing into a String cannot fail.
-    let _ = error.write_to(&mut message, push_number);
-    field_error(error.field().unwrap_or("grid"), &message)
-}
+/// A message being written. Its `write_str` is kept out of line on purpose: inlined, each of
+/// the ~30 pieces of the sweep's messages (the list of sweepable fields) grew the module by
+/// a `String` reservation and copy, about 2 KB in all.
+struct Message(String);
 
-/// A number property of a JS object, or `None` when it is missing or not a number.
-fn number_at(object: &JsValue, key: &str) -> Option<f64> {
-    js_sys::Reflect::get(object, &JsValue::from_str(key))
-        .ok()
-        .and_then(|v| v.as_f64())
-}
-
-/// `{ field, start, stop, count }` → an axis; `index` numbers it in messages.
-fn parse_axis(value: &JsValue, index: u32) -> Result<Axis, JsValue> {
-    let mut prefix = String::from("grid axis ");
-    prefix.push(char::from_digit(index % 10, 10).unwrap_or('?'));
-    prefix.push_str(": ");
-    let shape = "must be { field, start, stop, count } with a field name and three numbers";
-    let name = js_sys::Reflect::get(value, &JsValue::from_str("field"))
-        .ok()
-        .and_then(|v| v.as_string());
-    let (Some(name), Some(start), Some(stop), Some(count)) = (
-        name,
-        number_at(value, "start"),
-        number_at(value, "stop"),
-        number_at(value, "count"),
-    ) else {
-        return Err(field_error("grid", &(prefix + shape)));
-    };
-    if count.fract() != 0.0 || count < 0.0 {
-        let mut message = prefix + "count = ";
-        let _ = push_number(&mut message, count);
-        message.push_str(" is not a whole number: allowed is 1 ≤ count ≤ ");
-        let _ = push_number(&mut message, MAX_AXIS_COUNT as f64);
-        return Err(field_error(&name, &message));
+impl fmt::Write for Message {
+    #[inline(never)]
+    fn write_str(&mut self, s: &str) -> fmt::Result {
+        self.0.push_str(s);
+        Ok(())
     }
-    // `as` saturates: a count past usize is still refused as too large.
-    Axis::new(&name, start, stop, count as usize).map_err(|e| {
-        if e == SweepError::UnknownField {
-            sweep_error(e, &(prefix + &name + ": "))
-        } else {
-            sweep_error(e, &prefix)
-        }
-    })
+}
+
+/// The sweep's error as a JS `Error` whose `field` is the field at fault (or `grid`).
+fn sweep_error(error: SweepError, name: &str) -> JsValue {
+    let mut message = Message(String::new());
+    if error == SweepError::UnknownField {
+        message.0.push_str(name);
+        message.0.push_str(": ");
+    }
+    // Writing into a String cannot fail.
+    let _ = error.write_to(&mut message, |out, v| push_number(&mut out.0, v));
+    field_error(error.field().unwrap_or("grid"), &message.0)
+}
+
+/// A property of a JS object (`undefined` when missing).
+fn property(object: &JsValue, key: &str) -> JsValue {
+    js_sys::Reflect::get(object, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED)
+}
+
+/// `{ field, start, stop, count }` → an axis.
+fn parse_axis(value: &JsValue) -> Result<Axis, JsValue> {
+    let number = |key| property(value, key).as_f64();
+    let (Some(name), Some(start), Some(stop), Some(count)) = (
+        property(value, "field").as_string(),
+        number("start"),
+        number("stop"),
+        number("count"),
+    ) else {
+        return Err(field_error(
+            "grid",
+            "each grid axis must be { field, start, stop, count }: a field name and three numbers",
+        ));
+    };
+    Axis::new(&name, start, stop, count).map_err(|e| sweep_error(e, &name))
 }
 
 /// The config object and the axes array → the grid, or an `Error` naming what is wrong.
@@ -73,73 +71,24 @@ fn parse_grid(config: &JsValue, axes: &JsValue) -> Result<Grid, JsValue> {
             "grid must be an array of one or two axes { field, start, stop, count }",
         ));
     };
-    let mut parsed = [None, None];
-    if array.length() as usize > parsed.len() {
-        return Err(sweep_error(
-            SweepError::AxisCount {
-                axes: array.length() as usize,
-            },
-            "",
-        ));
+    let given = array.length() as usize;
+    if given > MAX_AXES {
+        return Err(sweep_error(SweepError::AxisCount { axes: given }, ""));
     }
-    for (i, slot) in parsed.iter_mut().enumerate().take(array.length() as usize) {
-        *slot = Some(parse_axis(&array.get(i as u32), i as u32 + 1)?);
+    let mut axes = Vec::with_capacity(given);
+    for a in array.iter() {
+        axes.push(parse_axis(&a)?);
     }
-    let axes: Vec<Axis> = parsed.into_iter().flatten().collect();
     Grid::new(base, &axes).map_err(|e| sweep_error(e, ""))
 }
 
-/// `{ field, start, stop, count, values }` of one axis.
-struct AxisView<'a>(&'a Axis);
-
-impl Serialize for AxisView<'_> {
-    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let a = self.0;
-        let values: Vec<f64> = (0..a.count()).map(|i| a.value(i)).collect();
-        let mut out = s.serialize_struct("Axis", 5)?;
-        out.serialize_field("field", a.field().name)?;
-        out.serialize_field("start", &a.start())?;
-        out.serialize_field("stop", &a.stop())?;
-        out.serialize_field("count", &a.count())?;
-        out.serialize_field("values", &values)?;
-        out.end()
-    }
-}
-
-/// `{ name, unit }` of one measure.
-struct MeasureView(Measure);
-
-impl Serialize for MeasureView {
-    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let mut out = s.serialize_struct("Measure", 2)?;
-        out.serialize_field("name", self.0.name())?;
-        out.serialize_field("unit", self.0.unit())?;
-        out.end()
-    }
-}
-
-/// What [`sweep_grid`] returns.
-#[derive(serde::Serialize)]
-struct GridView<'a> {
-    cells: usize,
-    axes: Vec<AxisView<'a>>,
-    measures: Vec<MeasureView>,
-}
-
-/// Checks a grid and describes it: `{ cells, axes: [{ field, start, stop, count, values }],
-/// measures: [{ name, unit }] }`. `axes` is an array of one or two
-/// `{ field, start, stop, count }` (SI units, radians; both ends included; the last axis
-/// varies fastest). `values` are the exact numbers the cells use; `measures` is the order
-/// of [`sweep_cells`]'s numbers. Throws an `Error` naming the field and its range.
-#[wasm_bindgen(js_name = sweepGrid)]
-pub fn sweep_grid(config: JsValue, axes: JsValue) -> Result<JsValue, JsValue> {
-    let grid = parse_grid(&config, &axes)?;
-    let view = GridView {
-        cells: grid.cell_count(),
-        axes: grid.axes().iter().map(AxisView).collect(),
-        measures: Measure::ALL.into_iter().map(MeasureView).collect(),
-    };
-    Ok(crate::output::to_js(&view))
+/// The measures' names in the order `sweepCells` returns them (`reversals`, …, `diverged`).
+#[wasm_bindgen(js_name = sweepMeasures)]
+pub fn sweep_measures() -> js_sys::Array {
+    Measure::ALL
+        .iter()
+        .map(|m| JsValue::from_str(m.name()))
+        .collect()
 }
 
 /// A whole number in `0..=max`, or an `Error` naming `name`.
@@ -157,10 +106,14 @@ fn cell_number(value: f64, name: &str, max: usize) -> Result<usize, JsValue> {
     Err(field_error(name, &message))
 }
 
-/// Runs cells `firstCell … firstCell + count − 1` of the grid and returns their measures,
-/// `sweepGrid(…).measures.length` (7) numbers per cell in that order: reversals,
+/// Runs cells `firstCell … firstCell + count − 1` of the grid and returns one row per cell,
+/// as the CLI's CSV writes it: the swept fields' values (one per axis, the exact numbers the
+/// cell ran with), then the measures in `sweepMeasures()` order — reversals,
 /// closest_approach (m/s, NaN when ẋ has no extremum after 1 s), max_abs_theta (rad), x_end
-/// (m), x_amplitude (m), theta_amplitude (rad), diverged (0/1). At most 65 536 cells a call.
+/// (m), x_amplitude (m), theta_amplitude (rad), diverged (0/1). `axes` is an array of one or
+/// two `{ field, start, stop, count }` (SI units, radians; both ends included; the last axis
+/// varies fastest). `count = 0` only checks the grid. At most 65 536 cells a call. Throws an
+/// `Error` naming the field and its range.
 #[wasm_bindgen(js_name = sweepCells)]
 pub fn sweep_cells(
     config: JsValue,
@@ -172,9 +125,11 @@ pub fn sweep_cells(
     let cells = grid.cell_count();
     let first = cell_number(first_cell, "firstCell", cells)?;
     let count = cell_number(count, "count", (cells - first).min(MAX_CELLS_PER_CALL))?;
-    let mut out = Vec::with_capacity(count * Measure::ALL.len());
+    let dims = grid.axes().len();
+    let mut out = Vec::with_capacity(count * (dims + Measure::ALL.len()));
     for k in first..first + count {
         let measures = grid.run_cell(k).map_err(config_error)?;
+        out.extend_from_slice(&grid.cell_values(k)[..dims]);
         out.extend_from_slice(&measures.to_array());
     }
     Ok(out)

@@ -7,7 +7,7 @@ use cart_pendulum::{
     linear_response, natural_frequencies_hz, Axis, Config, Grid, Measure, Parameters,
 };
 use cart_pendulum_wasm::{
-    linear_response_js, natural_frequencies, sweep_cells, sweep_grid, Simulator,
+    linear_response_js, natural_frequencies, sweep_cells, sweep_measures, Simulator,
 };
 use js_sys::{Array, Object, Reflect};
 use wasm_bindgen::{JsCast, JsValue};
@@ -61,8 +61,8 @@ fn fixture_grid_core() -> Grid {
     Grid::new(
         base,
         &[
-            Axis::new("amplitude", 0.0, 3.0, 4).unwrap(),
-            Axis::new("phase", -PI, PI, 4).unwrap(),
+            Axis::new("amplitude", 0.0, 3.0, 4.0).unwrap(),
+            Axis::new("phase", -PI, PI, 4.0).unwrap(),
         ],
     )
     .unwrap()
@@ -74,7 +74,10 @@ fn bits(v: &[f64]) -> Vec<u64> {
 
 /// `value` as JavaScript's `String(value)` writes it.
 fn js_string(value: f64) -> String {
-    js_sys::Number::from(value).to_string_with_radix(10).unwrap().into()
+    js_sys::Number::from(value)
+        .to_string_with_radix(10)
+        .unwrap()
+        .into()
 }
 
 /// The message of a thrown `Error`, and its `field`.
@@ -95,10 +98,15 @@ fn every_cell_of_the_js_sweep_equals_the_core_sweep_to_the_bit() {
     let (config, grid) = fixture_grid_js();
     let js = sweep_cells(config, grid, 0.0, 16.0).unwrap();
     let core = fixture_grid_core();
+    // Each row: the two swept values, then the measures.
     let expected: Vec<f64> = (0..16)
-        .flat_map(|k| core.run_cell(k).unwrap().to_array())
+        .flat_map(|k| {
+            let mut row = core.cell_values(k).to_vec();
+            row.extend(core.run_cell(k).unwrap().to_array());
+            row
+        })
         .collect();
-    assert_eq!(js.len(), 16 * Measure::ALL.len());
+    assert_eq!(js.len(), 16 * (2 + Measure::ALL.len()));
     assert_eq!(bits(&js), bits(&expected));
 }
 
@@ -106,7 +114,7 @@ fn every_cell_of_the_js_sweep_equals_the_core_sweep_to_the_bit() {
 fn any_run_of_cells_is_the_same_numbers_as_that_slice_of_the_whole_grid() {
     let (config, grid) = fixture_grid_js();
     let whole = sweep_cells(config.clone(), grid.clone(), 0.0, 16.0).unwrap();
-    let n = Measure::ALL.len();
+    let n = 2 + Measure::ALL.len();
     for (first, count) in [(0, 1), (5, 3), (15, 1), (16, 0)] {
         let part = sweep_cells(config.clone(), grid.clone(), first as f64, count as f64).unwrap();
         assert_eq!(
@@ -120,66 +128,40 @@ fn any_run_of_cells_is_the_same_numbers_as_that_slice_of_the_whole_grid() {
 #[wasm_bindgen_test]
 fn the_csv_the_page_writes_from_the_js_sweep_is_the_clis_text() {
     let (config, grid) = fixture_grid_js();
-    let info = sweep_grid(config.clone(), grid.clone()).unwrap();
-    let info_axes: Array = get(&info, "axes").into();
-    let measures: Array = get(&info, "measures").into();
-    let mut header: Vec<String> = info_axes
-        .iter()
-        .map(|a| get(&a, "field").as_string().unwrap())
-        .collect();
-    header.extend(
-        measures
-            .iter()
-            .map(|m| get(&m, "name").as_string().unwrap()),
-    );
-    let values: Vec<Vec<f64>> = info_axes
-        .iter()
-        .map(|a| {
-            Array::from(&get(&a, "values"))
-                .iter()
-                .map(|v| v.as_f64().unwrap())
-                .collect()
-        })
-        .collect();
-    let cells = get(&info, "cells").as_f64().unwrap() as usize;
-    let numbers = sweep_cells(config, grid, 0.0, cells as f64).unwrap();
+    let mut header = vec!["amplitude".to_owned(), "phase".to_owned()];
+    header.extend(sweep_measures().iter().map(|m| m.as_string().unwrap()));
+    let rows = sweep_cells(config, grid, 0.0, 16.0).unwrap();
+    // What the page does: String(x) for each number, commas, a newline per cell.
     let mut csv = header.join(",") + "\n";
-    for k in 0..cells {
-        let (i, j) = (k / values[1].len(), k % values[1].len());
-        let row: Vec<String> = [values[0][i], values[1][j]]
-            .into_iter()
-            .chain(
-                numbers[k * measures.length() as usize..][..measures.length() as usize]
-                    .iter()
-                    .copied(),
-            )
-            .map(js_string)
-            .collect();
-        csv += &(row.join(",") + "\n");
+    for row in rows.chunks(header.len()) {
+        let text: Vec<String> = row.iter().map(|&v| js_string(v)).collect();
+        csv += &(text.join(",") + "\n");
     }
     assert_eq!(csv, include_str!("data/sweep_amplitude_phase.csv"));
 }
 
 #[wasm_bindgen_test]
-fn the_grid_description_lists_the_exact_axis_values_and_the_measure_order() {
-    let info = sweep_grid(JsValue::UNDEFINED, axes(&[axis("m2", 0.1, 0.5, 5.0)])).unwrap();
-    assert_eq!(get(&info, "cells").as_f64(), Some(5.0));
-    let a = Array::from(&get(&info, "axes")).get(0);
-    let values: Vec<f64> = Array::from(&get(&a, "values"))
+fn a_one_axis_row_is_its_value_then_the_measures_in_the_listed_order() {
+    let grid = || axes(&[axis("m2", 0.1, 0.5, 5.0)]);
+    let rows = sweep_cells(JsValue::UNDEFINED, grid(), 0.0, 5.0).unwrap();
+    let core = Grid::new(
+        Config::default(),
+        &[Axis::new("m2", 0.1, 0.5, 5.0).unwrap()],
+    )
+    .unwrap();
+    let values: Vec<f64> = rows.chunks(8).map(|r| r[0]).collect();
+    let expected: Vec<f64> = (0..5).map(|k| core.cell_values(k)[0]).collect();
+    assert_eq!(bits(&values), bits(&expected));
+    let names: Vec<String> = sweep_measures()
         .iter()
-        .map(|v| v.as_f64().unwrap())
-        .collect();
-    let core = Axis::new("m2", 0.1, 0.5, 5).unwrap();
-    assert_eq!(
-        bits(&values),
-        bits(&(0..5).map(|i| core.value(i)).collect::<Vec<_>>())
-    );
-    let names: Vec<String> = Array::from(&get(&info, "measures"))
-        .iter()
-        .map(|m| get(&m, "name").as_string().unwrap())
+        .map(|m| m.as_string().unwrap())
         .collect();
     let expected: Vec<&str> = Measure::ALL.iter().map(|m| m.name()).collect();
     assert_eq!(names, expected);
+    // count = 0 checks the grid and computes nothing.
+    assert!(sweep_cells(JsValue::UNDEFINED, grid(), 0.0, 0.0)
+        .unwrap()
+        .is_empty());
 }
 
 #[wasm_bindgen_test]
@@ -187,32 +169,32 @@ fn bad_grids_throw_errors_naming_the_field_and_range_and_the_module_keeps_workin
     let run = |grid: JsValue| thrown(sweep_cells(JsValue::UNDEFINED, grid, 0.0, 1.0));
     let (m, f) = run(axes(&[axis("mass", 0.0, 1.0, 2.0)]));
     assert!(
-        m.starts_with("grid axis 1: mass: unknown field; sweepable fields are m1, m2,"),
+        m.starts_with("mass: unknown field; sweepable fields are m1, m2,"),
         "{m}"
     );
     assert_eq!(f, "grid");
     let (m, f) = run(axes(&[axis("m1", 0.0, 1.0, 2.0)]));
     assert_eq!(
         m,
-        "grid axis 1: m1 (cart mass) = 0 is out of range: allowed is 0 < m1 ≤ 1000 kg"
+        "m1 (cart mass) = 0 is out of range: allowed is 0 < m1 ≤ 1000 kg"
     );
     assert_eq!(f, "m1");
     let (m, _) = run(axes(&[axis("m1", 1.0, 2.0, 4097.0)]));
     assert_eq!(
         m,
-        "grid axis 1: m1: count = 4097 is out of range: allowed is 1 ≤ count ≤ 4096"
+        "m1: count = 4097 is out of range: allowed is a whole number 1 ≤ count ≤ 4096"
     );
     let (m, _) = run(axes(&[axis("m1", 1.0, 2.0, 2.5)]));
     assert_eq!(
         m,
-        "grid axis 1: count = 2.5 is not a whole number: allowed is 1 ≤ count ≤ 4096"
+        "m1: count = 2.5 is out of range: allowed is a whole number 1 ≤ count ≤ 4096"
     );
     let (m, _) = run(axes(&[
         axis("m1", 1.0, 2.0, 2.0),
         axis("phase", 0.0, 9.0, 2.0),
     ]));
     assert!(
-        m.starts_with("grid axis 2: phase (force phase) = 9 is out of range"),
+        m.starts_with("phase (force phase) = 9 is out of range"),
         "{m}"
     );
     let three = axis("m1", 1.0, 2.0, 2.0);
@@ -222,7 +204,7 @@ fn bad_grids_throw_errors_naming_the_field_and_range_and_the_module_keeps_workin
     assert_eq!(m, "0 axes given: a sweep has 1 or 2 (one per swept field)");
     let (m, _) = run(axes(&[obj(&[("field", "m1".into())])]));
     assert!(
-        m.starts_with("grid axis 1: must be { field, start, stop, count }"),
+        m.starts_with("each grid axis must be { field, start, stop, count }"),
         "{m}"
     );
     let (m, _) = run(JsValue::from_str("m1=1:2:3"));
@@ -263,7 +245,7 @@ fn bad_grids_throw_errors_naming_the_field_and_range_and_the_module_keeps_workin
         sweep_cells(JsValue::UNDEFINED, grid(), 3.0, 1.0)
             .unwrap()
             .len(),
-        7
+        8
     );
 }
 

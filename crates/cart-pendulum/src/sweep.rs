@@ -279,16 +279,15 @@ pub struct Axis {
 
 impl Axis {
     /// The axis over the numeric field `name`; refuses an unknown or named field, a count
-    /// outside `1..=MAX_AXIS_COUNT`, or an end outside the field's allowed range.
-    pub fn new(name: &str, start: f64, stop: f64, count: usize) -> Result<Axis, SweepError> {
-        let field = FIELDS
-            .iter()
-            .find(|f| f.name == name)
-            .ok_or(SweepError::UnknownField)?;
+    /// that is not a whole number in `1..=MAX_AXIS_COUNT`, or an end outside the field's
+    /// allowed range. (`count` is a float so that the CLI's and the JS API's counts, text
+    /// and JS numbers, meet one check with one message.)
+    pub fn new(name: &str, start: f64, stop: f64, count: f64) -> Result<Axis, SweepError> {
+        let field = crate::fields::field(name).ok_or(SweepError::UnknownField)?;
         let FieldKind::Number(n) = &field.kind else {
             return Err(SweepError::NotNumeric { field: field.name });
         };
-        if !(1..=MAX_AXIS_COUNT).contains(&count) {
+        if !(libm::trunc(count) == count && (1.0..=MAX_AXIS_COUNT as f64).contains(&count)) {
             return Err(SweepError::Count {
                 field: field.name,
                 count,
@@ -301,7 +300,7 @@ impl Axis {
             set: n.set,
             start,
             stop,
-            count,
+            count: count as usize,
         })
     }
 
@@ -368,8 +367,11 @@ impl Grid {
         let fastest = grid.axes[grid.dims - 1].count;
         // (first, first), (first, last), (last, first), (last, last) of the two axes' values.
         let corner_cells = [0, fastest - 1, last + 1 - fastest, last];
+        // One config rewritten in place: each corner sets every swept field.
+        let mut corner = base;
         for k in corner_cells {
-            grid.cell_config(k).validate().map_err(SweepError::Config)?;
+            grid.write_cell(k, &mut corner);
+            corner.validate().map_err(SweepError::Config)?;
         }
         Ok(grid)
     }
@@ -409,10 +411,15 @@ impl Grid {
     /// The base config with cell `k`'s values written in.
     pub fn cell_config(&self, k: usize) -> Config {
         let mut config = self.base;
-        for (axis, v) in self.axes().iter().zip(self.cell_values(k)) {
-            (axis.set)(&mut config, v);
-        }
+        self.write_cell(k, &mut config);
         config
+    }
+
+    /// Writes cell `k`'s values of the swept fields into `config`.
+    fn write_cell(&self, k: usize, config: &mut Config) {
+        for (axis, v) in self.axes().iter().zip(self.cell_values(k)) {
+            (axis.set)(config, v);
+        }
     }
 
     /// Runs cell `k` and reduces it to its measures (no rows are kept).
@@ -436,7 +443,7 @@ pub enum SweepError {
         /// The swept field.
         field: &'static str,
         /// The refused count.
-        count: usize,
+        count: f64,
     },
     /// An axis end outside its field's range.
     OutOfRange(ConfigError),
@@ -477,7 +484,8 @@ impl SweepError {
         match self {
             SweepError::UnknownField | SweepError::NotNumeric { .. } => {
                 if let SweepError::NotNumeric { field } = self {
-                    write!(out, "{field} is chosen by name and cannot be swept; ")?;
+                    out.write_str(field)?;
+                    out.write_str(" is chosen by name and cannot be swept; ")?;
                 } else {
                     out.write_str("unknown field; ")?;
                 }
@@ -489,20 +497,21 @@ impl SweepError {
                 }
                 Ok(())
             }
-            SweepError::Count { field, count } => write!(
-                out,
-                "{field}: count = {count} is out of range: allowed is 1 ≤ count ≤ {MAX_AXIS_COUNT}"
-            ),
+            SweepError::Count { field, count } => {
+                out.write_str(field)?;
+                out.write_str(": count = ")?;
+                number(out, *count)?;
+                out.write_str(" is out of range: allowed is a whole number 1 ≤ count ≤ ")?;
+                number(out, MAX_AXIS_COUNT as f64)
+            }
             SweepError::OutOfRange(e) => e.write_to(out, number),
-            SweepError::AxisCount { axes } => write!(
-                out,
-                "{axes} axes given: a sweep has 1 or {MAX_AXES} (one per swept field)"
-            ),
+            SweepError::AxisCount { axes } => {
+                number(out, *axes as f64)?;
+                out.write_str(" axes given: a sweep has 1 or 2 (one per swept field)")
+            }
             SweepError::SameFieldTwice { field } => {
-                write!(
-                    out,
-                    "{field} is swept twice: the axes must sweep different fields"
-                )
+                out.write_str(field)?;
+                out.write_str(" is swept twice: the axes must sweep different fields")
             }
             SweepError::Config(e) => {
                 out.write_str("a corner of the grid is not a valid set-up: ")?;

@@ -32,7 +32,7 @@ fn damped(k_spring: f64) -> Config {
 fn theta_response(base: Config, from_hz: f64, to_hz: f64, count: usize) -> Vec<(f64, f64)> {
     let grid = Grid::new(
         base,
-        &[Axis::new("frequency", from_hz, to_hz, count).unwrap()],
+        &[Axis::new("frequency", from_hz, to_hz, count as f64).unwrap()],
     )
     .unwrap();
     (0..grid.cell_count())

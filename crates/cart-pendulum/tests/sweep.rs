@@ -23,8 +23,8 @@ fn amplitude_phase_grid(base: Config) -> Grid {
     Grid::new(
         base,
         &[
-            Axis::new("amplitude", 0.0, 4.0, 16).unwrap(),
-            Axis::new("phase", 0.0, TAU, 16).unwrap(),
+            Axis::new("amplitude", 0.0, 4.0, 16.0).unwrap(),
+            Axis::new("phase", 0.0, TAU, 16.0).unwrap(),
         ],
     )
     .unwrap()
@@ -200,8 +200,8 @@ fn grid_values_include_both_ends_and_the_last_axis_varies_fastest() {
     let grid = Grid::new(
         Config::default(),
         &[
-            Axis::new("m1", 1.0, 2.0, 3).unwrap(),
-            Axis::new("theta0", -0.3, 0.1, 2).unwrap(),
+            Axis::new("m1", 1.0, 2.0, 3.0).unwrap(),
+            Axis::new("theta0", -0.3, 0.1, 2.0).unwrap(),
         ],
     )
     .unwrap();
@@ -233,9 +233,9 @@ fn grid_values_include_both_ends_and_the_last_axis_varies_fastest() {
         Config::default()
     );
     // One value is the start; an axis from high to low runs downward.
-    let single = Axis::new("frequency", 0.7, 3.0, 1).unwrap();
+    let single = Axis::new("frequency", 0.7, 3.0, 1.0).unwrap();
     assert_eq!(single.value(0), 0.7);
-    let down = Axis::new("phase", PI, -PI, 5).unwrap();
+    let down = Axis::new("phase", PI, -PI, 5.0).unwrap();
     assert_eq!(
         (down.value(0), down.value(2), down.value(4)),
         (PI, 0.0, -PI)
@@ -247,7 +247,7 @@ fn every_numeric_field_of_the_table_can_be_swept_and_lands_in_its_own_field() {
     for f in FIELDS {
         let Some(n) = f.number() else {
             assert!(matches!(
-                Axis::new(f.name, 0.0, 1.0, 2),
+                Axis::new(f.name, 0.0, 1.0, 2.0),
                 Err(SweepError::NotNumeric { .. })
             ));
             continue;
@@ -260,7 +260,7 @@ fn every_numeric_field_of_the_table_can_be_swept_and_lands_in_its_own_field() {
         };
         let grid = Grid::new(
             Config::default(),
-            &[Axis::new(f.name, n.default, stop, 2).unwrap()],
+            &[Axis::new(f.name, n.default, stop, 2.0).unwrap()],
         )
         .unwrap_or_else(|e| panic!("{}: {e}", f.name));
         let got = (n.get)(&grid.cell_config(1));
@@ -272,27 +272,32 @@ fn every_numeric_field_of_the_table_can_be_swept_and_lands_in_its_own_field() {
 #[test]
 fn bad_axes_and_grids_are_refused_with_the_field_and_its_range() {
     let message = |r: Result<Axis, SweepError>| r.unwrap_err().to_string();
-    assert!(message(Axis::new("mass", 0.0, 1.0, 2))
+    assert!(message(Axis::new("mass", 0.0, 1.0, 2.0))
         .starts_with("unknown field; sweepable fields are m1, m2, l, g,"));
-    assert!(!message(Axis::new("mass", 0.0, 1.0, 2)).contains("waveform"));
-    assert!(message(Axis::new("waveform", 0.0, 1.0, 2)).starts_with("waveform is chosen by name"));
-    for count in [0, MAX_AXIS_COUNT + 1] {
+    assert!(!message(Axis::new("mass", 0.0, 1.0, 2.0)).contains("waveform"));
+    assert!(message(Axis::new("waveform", 0.0, 1.0, 2.0)).starts_with("waveform is chosen by name"));
+    for count in [0.0, -1.0, 2.5, (MAX_AXIS_COUNT + 1) as f64, f64::NAN] {
         assert_eq!(
             message(Axis::new("phase", 0.0, 1.0, count)),
-            format!("phase: count = {count} is out of range: allowed is 1 ≤ count ≤ 4096")
+            format!("phase: count = {count} is out of range: allowed is a whole number 1 ≤ count ≤ 4096")
         );
     }
-    assert!(Axis::new("phase", 0.0, 1.0, MAX_AXIS_COUNT).is_ok());
     assert_eq!(
-        message(Axis::new("m1", 0.0, 2.0, 3)),
+        Axis::new("phase", 0.0, 1.0, MAX_AXIS_COUNT as f64)
+            .unwrap()
+            .count(),
+        4096
+    );
+    assert_eq!(
+        message(Axis::new("m1", 0.0, 2.0, 3.0)),
         "m1 (cart mass) = 0 is out of range: allowed is 0 < m1 ≤ 1000 kg"
     );
     assert_eq!(
-        message(Axis::new("m1", 1.0, f64::NAN, 3)),
+        message(Axis::new("m1", 1.0, f64::NAN, 3.0)),
         "m1 (cart mass) = NaN is out of range: allowed is 0 < m1 ≤ 1000 kg"
     );
-    let a = Axis::new("m1", 1.0, 2.0, 2).unwrap();
-    let b = Axis::new("m2", 1.0, 2.0, 2).unwrap();
+    let a = Axis::new("m1", 1.0, 2.0, 2.0).unwrap();
+    let b = Axis::new("m2", 1.0, 2.0, 2.0).unwrap();
     let grid = |axes: &[Axis]| Grid::new(Config::default(), axes).unwrap_err();
     assert_eq!(grid(&[]), SweepError::AxisCount { axes: 0 });
     assert_eq!(
@@ -301,7 +306,7 @@ fn bad_axes_and_grids_are_refused_with_the_field_and_its_range() {
     );
     assert_eq!(grid(&[a, a]).field(), Some("m1"));
     // Δt = 1e-5 s over 20 s is 2 000 001 samples: only the grid's corner shows it.
-    let dt = Axis::new("dt", 1e-3, 1e-5, 3).unwrap();
+    let dt = Axis::new("dt", 1e-3, 1e-5, 3.0).unwrap();
     let e = Grid::new(Config::default(), &[a, dt]).unwrap_err();
     assert_eq!(e.field(), Some("duration"));
     assert!(

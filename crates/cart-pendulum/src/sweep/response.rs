@@ -8,7 +8,7 @@
 use crate::dynamics::Parameters;
 use core::f64::consts::TAU;
 
-/// A complex number as `(re, im)`; four operations are all the 2×2 solve needs.
+/// A complex number as `(re, im)`; two operations are all the 2×2 solve needs.
 #[derive(Clone, Copy)]
 struct Complex(f64, f64);
 
@@ -19,8 +19,9 @@ impl Complex {
     fn sub(self, o: Complex) -> Complex {
         Complex(self.0 - o.0, self.1 - o.1)
     }
-    fn abs(self) -> f64 {
-        libm::hypot(self.0, self.1)
+    /// `|z|²`: ratios of magnitudes then need one square root, not two.
+    fn norm_sqr(self) -> f64 {
+        self.0 * self.0 + self.1 * self.1
     }
 }
 
@@ -35,9 +36,9 @@ pub fn linear_response(params: &Parameters, amplitude_n: f64, frequency_hz: f64)
     let z11 = Complex(p.k_spring - w2 * (p.m1 + p.m2), w * p.b_cart);
     let z12 = Complex(-w2 * p.m2 * p.l, 0.0);
     let z22 = Complex(p.m2 * p.g * p.l - w2 * p.m2 * p.l * p.l, w * p.b_pivot);
-    let det = z11.mul(z22).sub(z12.mul(z12)).abs();
+    let det = z11.mul(z22).sub(z12.mul(z12)).norm_sqr();
     // Cramer's rule on [A, 0]: x = A z22 / det, θ = −A z12 / det.
-    [amplitude_n * z22.abs() / det, amplitude_n * z12.abs() / det]
+    [z22, z12].map(|z| amplitude_n * libm::sqrt(z.norm_sqr() / det))
 }
 
 /// The undamped natural frequencies (Hz), lower first: the roots ω of
