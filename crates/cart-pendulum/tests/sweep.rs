@@ -8,6 +8,7 @@ use cart_pendulum::{
     Measure, Measures, MeasuresReducer, Parameters, Sample, State, SweepError, FIELDS,
     MAX_AXIS_COUNT,
 };
+use proptest::prelude::*;
 use std::f64::consts::{PI, TAU};
 
 /// Experiment 2's set-up (f = 2 sin πt, from rest, 20 s at Δt = 1 ms) under RK4.
@@ -345,4 +346,49 @@ fn a_diverging_cell_reports_diverged_and_the_measures_of_its_good_samples() {
     assert!(m.diverged, "{m:?}");
     assert_eq!(m.get(Measure::Diverged), 1.0);
     assert!(m.x_end_m.is_finite());
+}
+
+proptest! {
+    #[test]
+    fn axis_values_run_from_start_to_stop_exactly_without_stepping_outside_them(
+        start in -6.0f64..6.0,
+        stop in prop_oneof![Just(f64::NAN), -6.0f64..6.0],
+        count in 1usize..4097,
+        pick in 0.0f64..1.0,
+    ) {
+        // NaN stands for "stop = start": a constant axis, where rounding would otherwise
+        // give values an ulp beside the one value.
+        let stop = if stop.is_nan() { start } else { stop };
+        let axis = Axis::new("phase", start, stop, count as f64).unwrap();
+        let (low, high) = (start.min(stop), start.max(stop));
+        prop_assert_eq!(axis.value(0), start);
+        if count > 1 {
+            prop_assert_eq!(axis.value(count - 1), stop);
+        }
+        let i = ((count - 1) as f64 * pick) as usize;
+        let v = axis.value(i);
+        prop_assert!((low..=high).contains(&v), "value({}) = {} outside [{}, {}]", i, v, low, high);
+        if i + 1 < count {
+            // Monotone from start towards stop.
+            prop_assert!((axis.value(i + 1) - v) * (stop - start) >= 0.0);
+        }
+    }
+}
+
+#[test]
+fn a_constant_axis_at_the_top_of_a_fields_range_runs_every_cell() {
+    // m1 = 1000 kg is the range's top; without the clamp, middle cells came out an ulp above
+    // it and were refused halfway through the sweep.
+    let grid = Grid::new(
+        Config {
+            duration: 0.01,
+            ..Config::default()
+        },
+        &[Axis::new("m1", 1000.0, 1000.0, 64.0).unwrap()],
+    )
+    .unwrap();
+    for k in 0..grid.cell_count() {
+        assert_eq!(grid.cell_values(k)[0], 1000.0);
+        assert!(grid.run_cell(k).is_ok(), "cell {k}");
+    }
 }
