@@ -20,8 +20,8 @@ pub struct SweepArgs {
     #[command(flatten)]
     setup: SetupArgs,
     /// A swept field: COUNT values from START to STOP (SI units, radians; both ends
-    /// included). Give it once or twice; the last one varies fastest. (Checked by the
-    /// grid rather than by clap, so a missing one gets the same one line naming --over.)
+    /// included). Give it once or twice; the last one varies fastest.
+    // Not `required`: a missing --over is refused by the grid, with one line naming it.
     #[arg(long, value_name = "FIELD=START:STOP:COUNT", value_parser = parse_axis)]
     over: Vec<Axis>,
     /// The measures to write, comma-separated [default: all, in this order]: reversals,

@@ -392,3 +392,59 @@ fn a_constant_axis_at_the_top_of_a_fields_range_runs_every_cell() {
         assert!(grid.run_cell(k).is_ok(), "cell {k}");
     }
 }
+
+/// Short runs of random valid set-ups under every integrator, diverging ones included.
+fn random_config() -> impl Strategy<Value = Config> {
+    (
+        (0.1f64..5.0, 0.05f64..5.0, 0.1f64..2.0),
+        (0.0f64..10.0, 0.0f64..3.0, -PI..PI, -PI..PI),
+        (0usize..4, 1e-3f64..0.05),
+    )
+        .prop_map(
+            |((m1, m2, l), (amplitude, frequency, phase, theta0), (i, dt))| Config {
+                params: Parameters {
+                    m1,
+                    m2,
+                    l,
+                    ..Parameters::default()
+                },
+                forcing: Forcing {
+                    amplitude,
+                    frequency,
+                    phase,
+                    ..Forcing::default()
+                },
+                initial: State::new(0.0, theta0, 0.0, 0.0),
+                integrator: Integrator::ALL[i],
+                dt,
+                duration: 3.0,
+            },
+        )
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+
+    #[test]
+    fn the_reducer_agrees_with_the_runs_own_samples_on_random_set_ups(config in random_config()) {
+        let mut trajectory = config.trajectory().unwrap();
+        let samples: Vec<Sample> = trajectory.by_ref().collect();
+        let m = measure_run(&config).unwrap();
+        let xdot = samples.iter().map(|s| s.state.qdot.x);
+        prop_assert_eq!(m.reversals, count_direction_reversals(xdot));
+        prop_assert_eq!(m.diverged, trajectory.diverged_at().is_some());
+        let max_theta = samples.iter().map(|s| s.state.q.y.abs()).fold(0.0, f64::max);
+        prop_assert_eq!(m.max_abs_theta_rad, max_theta);
+        prop_assert_eq!(m.x_end_m, samples.last().unwrap().state.q.x);
+        let last_quarter = samples.iter().filter(|s| s.t >= 0.75 * config.duration);
+        let (lo, hi) = last_quarter.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), s| {
+            (lo.min(s.state.q.x), hi.max(s.state.q.x))
+        });
+        if lo <= hi {
+            prop_assert_eq!(m.x_amplitude_m, 0.5 * (hi - lo));
+        } else {
+            prop_assert!(m.diverged && m.x_amplitude_m.is_nan());
+        }
+        prop_assert!(m.closest_approach_mps.is_nan() || m.closest_approach_mps >= 0.0);
+    }
+}
