@@ -11,6 +11,7 @@ import { mountInstruments } from './instruments/index.js';
 import { initPermalink, registerComparePart } from './permalink.js';
 import { initExport } from './export.js';
 import { fieldTable } from './fields.js';
+import { liveWorkers } from './sweeps/pool.js';
 
 const DEG = 180 / Math.PI;
 // Wall-clock time one animation frame may advance; a tab coming back from the
@@ -49,7 +50,7 @@ function start(wasm) {
 
   const plots = createPlots((t) => seek(t));
   const sceneView = createSceneView($('scene'), $('follow-cart'));
-  const instruments = mountInstruments($('instruments'), { seek: (t) => seek(t), plots });
+  const instruments = mountInstruments($('instruments'), { seek: (t) => seek(t), plots, edit: (changes) => editFields(changes) });
   const compare = createCompare({
     runA: () => runA,
     presets: presetList,
@@ -109,6 +110,16 @@ function start(wasm) {
     const match = presetList.find((p) => samePhysics(p.config, runA.config));
     $('preset').value = match ? String(match.number) : 'custom';
     $('preset-lesson').textContent = match ? `The report: ${match.lesson}.` : 'Edited: no longer one of the report’s experiments.';
+  }
+
+  /** Writes `changes` (field → SI value) into the run the controls edit, as the controls would. */
+  function editFields(changes) {
+    const candidate = { ...compare.editedConfig(), ...changes };
+    if (compare.editingB()) compare.setB(candidate);
+    else simulate(candidate);
+    controls.clearErrors();
+    controls.show(compare.editedConfig());
+    markPreset();
   }
 
   /** Makes `config` (any subset of fields; the rest default) run A, as a preset or link asks. */
@@ -245,6 +256,7 @@ function start(wasm) {
       axisLabels: () => plots.axisLabels(),
       fields: () => structuredClone(fieldTable()),
       redrawn: () => ({ ...redrawn }),
+      liveSweepWorkers: () => liveWorkers(),
       plotData: () => ({ t: Array.from(plotData.t), x: Array.from(plotData.x), theta: Array.from(plotData.theta), f: Array.from(plotData.f) }),
       teaching: Object.freeze({
         compare: () => compare.snapshot(),

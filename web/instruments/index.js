@@ -1,15 +1,18 @@
 // The teaching instruments, in page order. Each module exports
 // `create(container, ctx) → { update(runA, runB), drawAt(t_s), plots?() }`: `update` gets
 // new runs (B is null outside compare mode), `drawAt` the playback time, and `ctx` is
-// `{ seek(t_s), plots }` (plots: the page's time plots). Adding an instrument is one file
-// and one line here.
+// `{ seek(t_s), plots, edit(changes) }` (plots: the page's time plots; edit writes field
+// values, SI, into the run the controls edit). Adding an instrument is one file and one
+// line here.
 import * as energy from './energy.js';
 import * as drift from './drift.js';
 import * as phase from './phase.js';
 import * as dynamics from './dynamics.js';
 import * as reversals from './reversals.js';
+import * as regimeMap from './regime-map.js';
+import * as frequencyResponse from './frequency-response.js';
 
-const INSTRUMENTS = [energy, drift, phase, dynamics, reversals];
+const INSTRUMENTS = [energy, drift, phase, dynamics, reversals, regimeMap, frequencyResponse];
 
 /**
  * Builds every instrument into `container`. New runs are analysed in the next animation

@@ -333,8 +333,9 @@ impl Axis {
         // This form gives both ends exactly; the clamp keeps rounding (about 2 % of values
         // land an ulp outside the ends) from stepping past them, so that the corners Grid::new
         // checks bound every cell.
+        // (Not `f64::clamp`: its panic message would link float formatting into the wasm.)
         let (low, high) = (self.start.min(self.stop), self.start.max(self.stop));
-        (self.start * (1.0 - s) + self.stop * s).clamp(low, high)
+        (self.start * (1.0 - s) + self.stop * s).max(low).min(high)
     }
 }
 

@@ -1,0 +1,17 @@
+// Module worker for the sweeps (regime map, frequency response): runs the cells the page
+// sends through the same wasm the page uses, and posts each job's rows back.
+import init, { sweepCells } from '../pkg/cart_pendulum_wasm.js';
+import { computeCells } from './cells.js';
+
+const ready = init();
+
+self.onmessage = async ({ data }) => {
+  const { job, config, axes, cells } = data;
+  try {
+    await ready;
+    const rows = computeCells(sweepCells, config, axes, cells);
+    self.postMessage({ job, cells, rows }, [rows.buffer]);
+  } catch (error) {
+    self.postMessage({ job, error: String(error?.message ?? error) });
+  }
+};
