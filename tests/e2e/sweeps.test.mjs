@@ -4,7 +4,10 @@
 // usable, and the frequency response draws the binding's linear prediction.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFile } from 'node:fs/promises';
+import { copyFile, mkdtemp, readFile, rm } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
 import { sharedBrowser, openReadyPage } from './support/browser.mjs';
 
 const browser = sharedBrowser();
@@ -119,4 +122,22 @@ test('the frequency response draws the binding’s linear prediction and marks t
   const theta = await page.evaluate(() => Array.from(window.cartPendulum.teaching.instrumentPlots().response.data[3]));
   assert.ok(theta.every(Number.isFinite));
   await done(page);
+});
+
+test('in the single file opened from file:// the map is computed on the main thread, with no worker', async () => {
+  const dir = await mkdtemp(join(tmpdir(), 'cart-pendulum-sweeps-'));
+  const copy = join(dir, 'cart-pendulum.html');
+  await copyFile(fileURLToPath(new URL('../../dist/cart-pendulum.html', import.meta.url)), copy);
+  const page = await openReadyPage(browser(), pathToFileURL(copy).href);
+  try {
+    await computeMap(page);
+    assert.equal(await page.evaluate(() => window.cartPendulum.liveSweepWorkers()), 0);
+    const rows = (await mapCsv(page)).trim().split('\n').slice(1).map((l) => l.split(',').map(Number));
+    assert.equal(rows.length, 17 * 17);
+    const at = (amplitude, phase) => rows.find((r) => r[0] === amplitude && Math.abs(r[1] - phase) < 1e-12);
+    assert.deepEqual([at(2, 0)[2], at(2, Math.PI / 2)[2]], [0, 19]);
+    await done(page);
+  } finally {
+    await rm(dir, { recursive: true, force: true });
+  }
 });

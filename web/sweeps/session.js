@@ -1,6 +1,6 @@
 // One sweep being computed: its rows as they arrive, coarse to fine, and which computed
 // cell stands for each cell until that cell's own result comes.
-import { sweepMeasures } from '../pkg/cart_pendulum_wasm.js';
+import { sweepCells, sweepMeasures } from '../pkg/cart_pendulum_wasm.js';
 import { progressiveOrder } from './order.js';
 import { runSweep } from './pool.js';
 
@@ -17,8 +17,10 @@ export function measures() {
  * `onProgress(done, total)` follows each job; `onEnd(error?)` comes once, when every cell is
  * in, or with the error. Returns the session: `value(c, m)` is measure `m`'s value shown at
  * cell `c` (its own, or the coarse cell standing for it), `row(c)` a computed cell's row.
+ * A bad grid throws the binding's Error (naming the field and its range) before any work.
  */
 export function startSweep(config, axes, onProgress, onEnd) {
+  sweepCells(config, axes, 0, 0);
   const counts = axes.map((a) => a.count);
   const total = counts.reduce((a, b) => a * b, 1);
   const dims = axes.length;
