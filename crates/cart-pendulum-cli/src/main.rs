@@ -5,6 +5,7 @@ mod convergence;
 mod linearize;
 mod setup;
 mod simulate;
+mod sweep;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -26,6 +27,9 @@ enum Command {
     /// Each integrator's end-of-run error against Dormand–Prince over Δt = 0.1 … 1e-4 s, as
     /// CSV `integrator,dt,error_x,error_theta,energy_error`; fitted slopes on stderr.
     Convergence(convergence::ConvergenceArgs),
+    /// Run the set-up over a grid of one or two fields (--over) and write CSV: the swept
+    /// fields, then one column per measure, one row per cell.
+    Sweep(sweep::SweepArgs),
 }
 
 /// Exit status for bad usage, as clap uses.
@@ -48,6 +52,7 @@ fn main() -> ExitCode {
         Command::Simulate(args) => simulate::run(&args),
         Command::Linearize(args) => linearize::run(&args),
         Command::Convergence(args) => convergence::run(&args),
+        Command::Sweep(args) => sweep::run(&args),
     }
 }
 

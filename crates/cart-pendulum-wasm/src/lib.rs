@@ -85,6 +85,7 @@ mod input;
 mod output;
 mod scene;
 mod simulator;
+mod sweep;
 mod text;
 mod theory;
 
@@ -92,6 +93,9 @@ pub use output::{default_config, fields, integrators, limits, presets};
 pub use scene::{Scene, SceneGeometry};
 pub use simulator::{Simulator, DYNAMICS_LEN, ENERGY_ROW};
 pub use theory::{convergence, linearize, NEWTON_ROW, TERMS_ROW};
+pub use sweep::{
+    linear_response_js, natural_frequencies, sweep_cells, sweep_measures, MAX_CELLS_PER_CALL,
+};
 
 use wasm_bindgen::prelude::*;
 

@@ -57,6 +57,7 @@ mod forcing;
 mod integrate;
 mod presets;
 mod state;
+mod sweep;
 mod theory;
 
 pub use analysis::{count_direction_reversals, EnergyLedger, EnergyRow, ReversalCounter};
@@ -71,6 +72,11 @@ pub use forcing::{Forcing, Waveform};
 pub use integrate::{Dopri5Tolerances, Integrator};
 pub use presets::{experiment, Experiment, EXPERIMENT_NUMBERS};
 pub use state::{Sample, State};
+pub use sweep::{
+    linear_response, measure_run, natural_frequencies_hz, Axis, Grid, Measure, Measures,
+    MeasuresReducer, SweepError, BORDERLINE_MPS, CLOSEST_APPROACH_AFTER_S, MAX_AXES,
+    MAX_AXIS_COUNT, STEADY_STATE_FROM,
+};
 pub use theory::{
     complex::Complex,
     convergence,
