@@ -1,9 +1,12 @@
 //! A whole simulation set-up and the trajectory it produces.
 
+use crate::control::closed_loop::ControlLoop;
+use crate::control::lqr::LqrDesign;
+use crate::control::{kick, ControlSettings, Kick};
 use crate::dynamics::{CartPendulum, Parameters};
 use crate::error::ConfigError;
 use crate::forcing::Forcing;
-use crate::integrate::{fixed_step, Dopri5, Dopri5Tolerances, Integrator};
+use crate::integrate::{fixed_step, CartForce, Dopri5, Dopri5Tolerances, Integrator};
 use crate::state::{Sample, State};
 
 /// The most samples one stored run may hold (memory stays bounded: 40 MB as `f64` rows of 5).
@@ -36,6 +39,10 @@ pub struct Config {
     pub dt: f64,
     /// Run length (s); samples are `t = 0, Δt, …, n Δt` with `n = round(duration / Δt)`.
     pub duration: f64,
+    /// The feedback controller (none by default).
+    pub control: ControlSettings,
+    /// An impulse at one instant (none by default).
+    pub kick: Kick,
 }
 
 impl Default for Config {
@@ -54,6 +61,8 @@ impl Config {
         integrator: Integrator::Rk4,
         dt: 0.0,
         duration: 0.0,
+        control: ControlSettings::ZERO,
+        kick: Kick::NONE,
     };
 
     /// Checks every field in [`crate::FIELDS`] order (the first bad one is reported with its
@@ -61,6 +70,10 @@ impl Config {
     /// [`MAX_SAMPLES`] stored samples.
     pub fn validate(&self) -> Result<(), ConfigError> {
         self.validate_fields()?;
+        self.check_sample_cap()
+    }
+
+    fn check_sample_cap(&self) -> Result<(), ConfigError> {
         let samples = libm::round(self.duration / self.dt) + 1.0;
         if samples > MAX_SAMPLES as f64 {
             return Err(ConfigError::TooManySamples { samples });
@@ -68,8 +81,14 @@ impl Config {
         Ok(())
     }
 
-    /// [`Config::validate`] without the stored-sample cap: every field, and at least one step.
+    /// [`Config::validate`] without the stored-sample cap: every field, at least one step, a
+    /// hold period of 0 or at least Δt, and (with a controller) an LQR gain that exists.
     pub fn validate_fields(&self) -> Result<(), ConfigError> {
+        self.control_loop().map(|_| ())
+    }
+
+    /// Validates the fields and builds the controller (`None` for `controller = none`).
+    fn control_loop(&self) -> Result<Option<ControlLoop>, ConfigError> {
         crate::fields::validate_group(self, None)?;
         if libm::round(self.duration / self.dt) < 1.0 {
             return Err(ConfigError::DurationBelowStep {
@@ -77,15 +96,29 @@ impl Config {
                 dt_s: self.dt,
             });
         }
-        Ok(())
+        let control_dt_s = self.control.control_dt_s;
+        if control_dt_s > 0.0 && control_dt_s < self.dt {
+            return Err(ConfigError::ControlPeriodBelowStep {
+                control_dt_s,
+                dt_s: self.dt,
+            });
+        }
+        ControlLoop::new(&self.params, &self.control, self.dt)
+    }
+
+    /// The LQR design for this set-up's weights (whichever controller is selected): the gain
+    /// `K` and the plant's closed-loop eigenvalues. Validates the fields first.
+    pub fn lqr(&self) -> Result<LqrDesign, ConfigError> {
+        crate::fields::validate_group(self, None)?;
+        LqrDesign::of(&self.params, &self.control)
     }
 
     /// Validates for a run whose samples are consumed as they come (the CLI writes some of
     /// them), so without the stored-sample cap. Every run still ends: the ranges of
     /// `duration` and `dt` bound it to 600 s / 10 µs = 6·10⁷ steps.
     pub fn stream(&self) -> Result<Trajectory, ConfigError> {
-        self.validate_fields()?;
-        Ok(Trajectory::new(self))
+        let control = self.control_loop()?;
+        Ok(Trajectory::new(self, control))
     }
 
     /// What to try when this set-up's run diverged.
@@ -105,8 +138,9 @@ impl Config {
 
     /// Validates, then returns the run's samples as an iterator (no allocation).
     pub fn trajectory(&self) -> Result<Trajectory, ConfigError> {
-        self.validate()?;
-        Ok(Trajectory::new(self))
+        let control = self.control_loop()?;
+        self.check_sample_cap()?;
+        Ok(Trajectory::new(self, control))
     }
 
     /// Validates, then writes rows `[t, x, θ, ẋ, θ̇]` into `out` (5 numbers per sample)
@@ -156,11 +190,34 @@ pub struct Trajectory {
     adaptive: Option<Dopri5>,
     diverged_at: Option<f64>,
     energy_allowance: EnergyAllowance,
+    /// The bound on `|f + u|` the energy allowance charges work at (N).
+    force_bound_n: f64,
+    control: Option<ControlLoop>,
+    kick: Kick,
+    kick_index: Option<usize>,
+}
+
+/// The force on the cart inside a step: the forcing, plus the controller's when there is one.
+struct Drive<'a> {
+    forcing: &'a Forcing,
+    control: Option<&'a ControlLoop>,
+}
+
+impl CartForce for Drive<'_> {
+    fn cart_force_n(&self, t_s: f64, y: &State) -> f64 {
+        let f = self.forcing.force_n(t_s);
+        // Without a controller the force is f(t) itself, so such runs are the report's to the bit.
+        match self.control {
+            None => f,
+            Some(control) => f + control.force_n(y),
+        }
+    }
 }
 
 /// An upper bound on the energy a healthy run can have: the start's energy, the whole
-/// pendulum drop, and the work the force could have done (`A · ∫|ẋ| dt`, estimated on the
-/// energy-check samples). Damping only removes energy, so it needs no term.
+/// pendulum drop, the energy kicks added, and the work the force could have done
+/// (`|f|max · ∫|ẋ| dt`, estimated on the energy-check samples). Damping only removes energy,
+/// so it needs no term.
 #[derive(Clone, Copy, Debug)]
 struct EnergyAllowance {
     base_j: f64,
@@ -177,35 +234,27 @@ impl EnergyAllowance {
         }
     }
 
-    /// Accounts for `interval_s` of forcing at velocity `state`, then tells whether the
-    /// state's energy is still plausible.
+    /// Accounts for `interval_s` of a force up to `force_bound_n` at velocity `state`, then
+    /// tells whether the state's energy is still plausible.
     fn admits(
         &mut self,
         model: &CartPendulum,
-        amplitude_n: f64,
+        force_bound_n: f64,
         state: &State,
         interval_s: f64,
     ) -> bool {
-        self.force_work_bound_j += amplitude_n * state.qdot.x.abs() * interval_s;
+        self.force_work_bound_j += force_bound_n * state.qdot.x.abs() * interval_s;
         model.total_energy(state) <= ENERGY_MARGIN * (self.base_j + self.force_work_bound_j)
     }
 }
 
 impl Trajectory {
-    fn new(config: &Config) -> Self {
+    fn new(config: &Config, control: Option<ControlLoop>) -> Self {
         // `trajectory()` validated the whole config, parameters included.
         let model = CartPendulum::new_unchecked(config.params);
-        let adaptive = (config.integrator == Integrator::Dopri5).then(|| {
-            Dopri5::new(
-                &model,
-                &config.forcing,
-                0.0,
-                config.initial,
-                config.dt,
-                Dopri5Tolerances::default(),
-            )
-        });
-        Trajectory {
+        let force_bound_n =
+            config.forcing.amplitude + control.as_ref().map_or(0.0, ControlLoop::force_limit_n);
+        let mut trajectory = Trajectory {
             energy_allowance: EnergyAllowance::new(&model, &config.initial),
             model,
             forcing: config.forcing,
@@ -214,15 +263,67 @@ impl Trajectory {
             steps: config.steps(),
             next_index: 0,
             current: config.initial,
-            adaptive,
+            adaptive: None,
             diverged_at: None,
+            force_bound_n,
+            control,
+            kick: config.kick,
+            kick_index: kick::sample_index(&config.kick, config.dt),
+        };
+        trajectory.at_sample(0);
+        if config.integrator == Integrator::Dopri5 && trajectory.adaptive.is_none() {
+            trajectory.restart_adaptive(0.0);
         }
+        trajectory
     }
 
     /// When the run stopped early: the time (s) of the first sample that was not finite or
     /// out of bounds. `None` while the run is healthy.
     pub fn diverged_at(&self) -> Option<f64> {
         self.diverged_at
+    }
+
+    /// The controller's force (N) acting from the last sample returned (0 without a
+    /// controller): the held value, or the law evaluated at that sample's state.
+    pub fn control_force_n(&self) -> f64 {
+        self.control
+            .as_ref()
+            .map_or(0.0, |control| control.force_n(&self.current))
+    }
+
+    /// What happens at grid sample `index` before it is returned: the kick, then the
+    /// controller's decisions. The adaptive integrator restarts when either changes the
+    /// right-hand side.
+    fn at_sample(&mut self, index: usize) {
+        let mut restart = false;
+        if self.kick_index == Some(index) {
+            let before = self.model.total_energy(&self.current);
+            self.current = kick::apply(&self.model, &self.kick, &self.current);
+            let gained = self.model.total_energy(&self.current) - before;
+            self.energy_allowance.base_j += gained.max(0.0);
+            restart = true;
+        }
+        if let Some(control) = &mut self.control {
+            restart |= control.at_sample(index, &self.current);
+        }
+        if restart && self.integrator == Integrator::Dopri5 {
+            self.restart_adaptive(index as f64 * self.dt);
+        }
+    }
+
+    fn restart_adaptive(&mut self, t: f64) {
+        let drive = Drive {
+            forcing: &self.forcing,
+            control: self.control.as_ref(),
+        };
+        self.adaptive = Some(Dopri5::new(
+            &self.model,
+            &drive,
+            t,
+            self.current,
+            self.dt,
+            Dopri5Tolerances::default(),
+        ));
     }
 }
 
@@ -237,12 +338,16 @@ impl Iterator for Trajectory {
         // Grid times are i·Δt, not a running sum, so t = 20 is hit without drift.
         let t = i as f64 * self.dt;
         if i > 0 {
+            let drive = Drive {
+                forcing: &self.forcing,
+                control: self.control.as_ref(),
+            };
             let next = match &mut self.adaptive {
-                Some(dopri) => dopri.state_at(&self.model, &self.forcing, t),
+                Some(dopri) => dopri.state_at(&self.model, &drive, t),
                 None => Some(fixed_step(
                     self.integrator,
                     &self.model,
-                    &self.forcing,
+                    &drive,
                     (i - 1) as f64 * self.dt,
                     &self.current,
                     self.dt,
@@ -253,7 +358,7 @@ impl Iterator for Trajectory {
                     && (i % ENERGY_CHECK_EVERY != 0
                         || allowance.admits(
                             &self.model,
-                            self.forcing.amplitude,
+                            self.force_bound_n,
                             state,
                             ENERGY_CHECK_EVERY as f64 * self.dt,
                         ))
@@ -265,6 +370,7 @@ impl Iterator for Trajectory {
                     return None;
                 }
             }
+            self.at_sample(i);
         }
         self.next_index += 1;
         Some(Sample {

@@ -1,5 +1,6 @@
 //! Typed configuration errors that name the field and its allowed range.
 
+use crate::control::riccati::RiccatiFailure;
 use core::fmt;
 
 /// The allowed values of one numeric input field: `min ≤ v ≤ max` (or `min < v` when
@@ -91,6 +92,19 @@ pub enum ConfigError {
         /// Samples the run would hold: `duration / dt + 1`.
         samples: f64,
     },
+    /// A controller name that is not one of [`crate::Controller::ALL`].
+    UnknownController,
+    /// A kick target other than `bob` or `cart`.
+    UnknownKickTarget,
+    /// `control_dt` is positive but shorter than the time step.
+    ControlPeriodBelowStep {
+        /// The refused hold period (s).
+        control_dt_s: f64,
+        /// The time step it is shorter than (s).
+        dt_s: f64,
+    },
+    /// The LQR gain cannot be designed for these weights and this set-up.
+    ControllerDesign(RiccatiFailure),
     /// The run is shorter than one time step, so it would hold only `t = 0`.
     DurationBelowStep {
         /// The refused duration (s).
@@ -110,6 +124,9 @@ impl ConfigError {
             ConfigError::TooManySamples { .. } | ConfigError::DurationBelowStep { .. } => {
                 "duration"
             }
+            ConfigError::UnknownController | ConfigError::ControllerDesign(_) => "controller",
+            ConfigError::UnknownKickTarget => "kick_at",
+            ConfigError::ControlPeriodBelowStep { .. } => "control_dt",
         }
     }
 }
@@ -141,6 +158,28 @@ impl ConfigError {
                     crate::MAX_SAMPLES
                 )
             }
+            ConfigError::UnknownController => {
+                out.write_str("controller must be one of \"none\", \"lqr\", \"swing-up\"")
+            }
+            ConfigError::UnknownKickTarget => out.write_str("kick_at must be \"bob\" or \"cart\""),
+            ConfigError::ControlPeriodBelowStep { control_dt_s, dt_s } => {
+                out.write_str("control_dt (controller hold period) = ")?;
+                number(out, *control_dt_s)?;
+                out.write_str(" s is shorter than the time step dt = ")?;
+                number(out, *dt_s)?;
+                out.write_str(" s: use 0 (continuous) or dt ≤ control_dt ≤ 0.1 s")
+            }
+            ConfigError::ControllerDesign(RiccatiFailure::Uncontrollable) => out.write_str(
+                "controller: no LQR gain exists because the upright linearisation is not \
+                 controllable (with g = 0 the cart force cannot turn the rod); \
+                 check g, l, m1 and design_m2",
+            ),
+            ConfigError::ControllerDesign(RiccatiFailure::NoStabilisingSolution) => out.write_str(
+                "controller: the Riccati equation has no stabilising solution for the weights \
+                 q_x, q_theta, q_xdot, q_thetadot and r: weight every motion that is not stable \
+                 on its own (q_x > 0 unless a wall spring holds the cart, q_theta > 0) and keep \
+                 the weights within a few orders of magnitude of each other",
+            ),
             ConfigError::DurationBelowStep { duration_s, dt_s } => {
                 out.write_str("duration = ")?;
                 number(out, *duration_s)?;

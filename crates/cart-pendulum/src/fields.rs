@@ -9,6 +9,7 @@
 //! is its physics plus one row here.
 
 use crate::config::Config;
+use crate::control::{Controller, KickTarget};
 use crate::error::{ConfigError, FieldRange};
 use crate::integrate::Integrator;
 
@@ -26,16 +27,19 @@ pub enum FieldGroup {
     Initial,
     /// Integrator, time step, run length.
     Simulation,
+    /// The feedback controller and the kick.
+    Control,
 }
 
 impl FieldGroup {
-    /// The name the JS API uses: `system`, `forcing`, `initial` or `simulation`.
+    /// The name the JS API uses: `system`, `forcing`, `initial`, `simulation` or `control`.
     pub const fn name(self) -> &'static str {
         match self {
             FieldGroup::System => "system",
             FieldGroup::Forcing => "forcing",
             FieldGroup::Initial => "initial",
             FieldGroup::Simulation => "simulation",
+            FieldGroup::Control => "control",
         }
     }
 }
@@ -236,7 +240,33 @@ const INTEGRATORS: &[Choice] = &[
     },
 ];
 
-use FieldGroup::{Forcing, Initial, Simulation, System};
+const CONTROLLERS: &[Choice] = &[
+    Choice {
+        name: Controller::None.name(),
+        label: Controller::None.label(),
+    },
+    Choice {
+        name: Controller::Lqr.name(),
+        label: Controller::Lqr.label(),
+    },
+    Choice {
+        name: Controller::SwingUp.name(),
+        label: Controller::SwingUp.label(),
+    },
+];
+
+const KICK_TARGETS: &[Choice] = &[
+    Choice {
+        name: KickTarget::Bob.name(),
+        label: "the bob",
+    },
+    Choice {
+        name: KickTarget::Cart.name(),
+        label: "the cart",
+    },
+];
+
+use FieldGroup::{Control, Forcing, Initial, Simulation, System};
 
 /// Every configuration field, in the order the page lays them out and the URL lists them.
 #[rustfmt::skip]
@@ -323,6 +353,72 @@ pub const FIELDS: &[Field] = &[
             },
         }),
     },
+    Field {
+        name: "controller",
+        symbol: "controller",
+        label: "Controller",
+        meaning: "feedback controller",
+        unit: "",
+        group: Control,
+        kind: FieldKind::Choice(ChoiceField {
+            choices: CONTROLLERS,
+            default: "none",
+            get: |c| c.control.controller.name(),
+            set: |c, name| {
+                c.control.controller = name.parse()?;
+                Ok(())
+            },
+        }),
+    },
+    number("q_x", "q_x", "Weight on x", "LQR weight on cart position", "1/m²", Control,
+        (0.0, false, 1e6), 10.0, si("1/m²"), slider(0.01, 1000.0, 0.01),
+        |c| c.control.weights.q_x_per_m2, |c, v| c.control.weights.q_x_per_m2 = v),
+    number("q_theta", "q_θ", "Weight on θ", "LQR weight on angle from upright", "1/rad²",
+        Control, (0.0, false, 1e6), 100.0, si("1/rad²"), slider(0.01, 1000.0, 0.01),
+        |c| c.control.weights.q_theta_per_rad2, |c, v| c.control.weights.q_theta_per_rad2 = v),
+    number("q_xdot", "q_ẋ", "Weight on ẋ", "LQR weight on cart velocity", "s²/m²", Control,
+        (0.0, false, 1e6), 1.0, si("s²/m²"), slider(0.01, 1000.0, 0.01),
+        |c| c.control.weights.q_xdot_s2_per_m2, |c, v| c.control.weights.q_xdot_s2_per_m2 = v),
+    number("q_thetadot", "q_θ̇", "Weight on θ̇", "LQR weight on angular velocity", "s²/rad²",
+        Control, (0.0, false, 1e6), 1.0, si("s²/rad²"), slider(0.01, 1000.0, 0.01),
+        |c| c.control.weights.q_thetadot_s2_per_rad2,
+        |c, v| c.control.weights.q_thetadot_s2_per_rad2 = v),
+    number("r", "r", "Weight on u", "LQR weight on control force", "1/N²", Control,
+        (0.0, true, 1e6), 1.0, si("1/N²"), slider(0.001, 100.0, 0.001),
+        |c| c.control.weights.r_per_n2, |c, v| c.control.weights.r_per_n2 = v),
+    number("force_limit", "u_max", "Force limit", "control force limit", "N", Control,
+        (0.0, true, 1000.0), 20.0, si("N"), slider(1.0, 100.0, 0.5),
+        |c| c.control.force_limit_n, |c, v| c.control.force_limit_n = v),
+    number("control_dt", "Δt_c", "Control period", "controller hold period (0: continuous)", "s",
+        Control, (0.0, false, 0.1), 0.0, si("s"), None,
+        |c| c.control.control_dt_s, |c, v| c.control.control_dt_s = v),
+    number("design_m2", "m₂ design", "Design pendulum mass",
+        "pendulum mass the controller is designed for (0: the plant's m2)", "kg", Control,
+        (0.0, false, 1000.0), 0.0, si("kg"), slider(0.0, 5.0, 0.05),
+        |c| c.control.design_m2_kg, |c, v| c.control.design_m2_kg = v),
+    number("kick_time", "t_kick", "Kick time", "kick time", "s", Control,
+        (0.0, false, 600.0), 0.0, si("s"), None,
+        |c| c.kick.time_s, |c, v| c.kick.time_s = v),
+    number("kick_impulse", "J", "Kick impulse", "kick impulse (0: no kick)", "N·s", Control,
+        (-100.0, false, 100.0), 0.0, si("N·s"), slider(-2.0, 2.0, 0.05),
+        |c| c.kick.impulse_n_s, |c, v| c.kick.impulse_n_s = v),
+    Field {
+        name: "kick_at",
+        symbol: "kick at",
+        label: "Kick",
+        meaning: "where the kick acts",
+        unit: "",
+        group: Control,
+        kind: FieldKind::Choice(ChoiceField {
+            choices: KICK_TARGETS,
+            default: "bob",
+            get: |c| c.kick.target.name(),
+            set: |c, name| {
+                c.kick.target = name.parse()?;
+                Ok(())
+            },
+        }),
+    },
 ];
 
 const fn same(a: &str, b: &str) -> bool {
@@ -392,6 +488,26 @@ pub mod limits {
     pub const DT: FieldRange = range_of("dt");
     /// Run length: 0 < duration ≤ 600 s.
     pub const DURATION: FieldRange = range_of("duration");
+    /// LQR weight on x: 0 ≤ q_x ≤ 1e6 1/m².
+    pub const Q_X: FieldRange = range_of("q_x");
+    /// LQR weight on θ − π: 0 ≤ q_theta ≤ 1e6 1/rad².
+    pub const Q_THETA: FieldRange = range_of("q_theta");
+    /// LQR weight on ẋ: 0 ≤ q_xdot ≤ 1e6 s²/m².
+    pub const Q_XDOT: FieldRange = range_of("q_xdot");
+    /// LQR weight on θ̇: 0 ≤ q_thetadot ≤ 1e6 s²/rad².
+    pub const Q_THETADOT: FieldRange = range_of("q_thetadot");
+    /// LQR weight on u: 0 < r ≤ 1e6 1/N².
+    pub const R: FieldRange = range_of("r");
+    /// Control force limit: 0 < force_limit ≤ 1000 N.
+    pub const FORCE_LIMIT: FieldRange = range_of("force_limit");
+    /// Controller hold period: 0 ≤ control_dt ≤ 0.1 s (0 or at least dt).
+    pub const CONTROL_DT: FieldRange = range_of("control_dt");
+    /// Design pendulum mass: 0 ≤ design_m2 ≤ 1000 kg (0: the plant's m2).
+    pub const DESIGN_M2: FieldRange = range_of("design_m2");
+    /// Kick time: 0 ≤ kick_time ≤ 600 s.
+    pub const KICK_TIME: FieldRange = range_of("kick_time");
+    /// Kick impulse: −100 ≤ kick_impulse ≤ 100 N·s.
+    pub const KICK_IMPULSE: FieldRange = range_of("kick_impulse");
 }
 
 /// Checks every field of `group` on `config`, in table order; the first bad one is reported.

@@ -89,11 +89,29 @@ impl Default for Dopri5Tolerances {
     }
 }
 
+/// The total horizontal force on the cart at `(t, y)`: the periodic forcing alone, or with a
+/// feedback controller's force added (which needs the state).
+pub(crate) trait CartForce {
+    /// The force (N) at time `t_s` in state `y`.
+    fn cart_force_n(&self, t_s: f64, y: &State) -> f64;
+}
+
+impl CartForce for Forcing {
+    fn cart_force_n(&self, t_s: f64, _: &State) -> f64 {
+        self.force_n(t_s)
+    }
+}
+
 /// The time derivative of the state: `(q̇, q̈)`.
-pub(crate) fn derivative(model: &CartPendulum, forcing: &Forcing, t: f64, y: &State) -> State {
+pub(crate) fn derivative(
+    model: &CartPendulum,
+    forcing: &impl CartForce,
+    t: f64,
+    y: &State,
+) -> State {
     State {
         q: y.qdot,
-        qdot: model.acceleration(y, forcing.force_n(t)),
+        qdot: model.acceleration(y, forcing.cart_force_n(t, y)),
     }
 }
 
@@ -101,14 +119,14 @@ pub(crate) fn derivative(model: &CartPendulum, forcing: &Forcing, t: f64, y: &St
 pub(crate) fn fixed_step(
     integrator: Integrator,
     model: &CartPendulum,
-    forcing: &Forcing,
+    forcing: &impl CartForce,
     t: f64,
     y: &State,
     dt: f64,
 ) -> State {
     match integrator {
         Integrator::SeedEuler => {
-            let qddot = model.acceleration(y, forcing.force_n(t));
+            let qddot = model.acceleration(y, forcing.cart_force_n(t, y));
             // Operand order as in the report's MATLAB line, so rounding matches it:
             // q + q_dot*dt + 0.5*q_ddot*dt^2.
             State {
@@ -117,7 +135,7 @@ pub(crate) fn fixed_step(
             }
         }
         Integrator::SemiImplicitEuler => {
-            let qdot = y.qdot + model.acceleration(y, forcing.force_n(t)) * dt;
+            let qdot = y.qdot + model.acceleration(y, forcing.cart_force_n(t, y)) * dt;
             State {
                 q: y.q + qdot * dt,
                 qdot,
@@ -202,7 +220,7 @@ pub(crate) struct Dopri5 {
 impl Dopri5 {
     pub(crate) fn new(
         model: &CartPendulum,
-        forcing: &Forcing,
+        forcing: &impl CartForce,
         t: f64,
         y: State,
         dt: f64,
@@ -236,7 +254,7 @@ impl Dopri5 {
     pub(crate) fn state_at(
         &mut self,
         model: &CartPendulum,
-        forcing: &Forcing,
+        forcing: &impl CartForce,
         t: f64,
     ) -> Option<State> {
         let mut attempts_left = DOPRI5_MAX_ATTEMPTS_PER_SAMPLE;
@@ -255,7 +273,7 @@ impl Dopri5 {
     fn step(
         &mut self,
         model: &CartPendulum,
-        forcing: &Forcing,
+        forcing: &impl CartForce,
         attempts_left: &mut u32,
     ) -> Option<()> {
         let t = self.t_end();

@@ -21,6 +21,15 @@
 //!   it enters the potential side of eq. (25), not τ: `G(q) = [k_spring x, m2 g l sin θ]`, and
 //!   `U` gains `½ k_spring x²` ([`CartPendulum::spring_energy`]).
 //!
+//! - **Controller** (an extension; `controller = none` in the report): a control force `u`
+//!   adds to `f(t)`. `lqr` applies `u = −K (s − s_up)`, `s = (x, θ, ẋ, θ̇)`,
+//!   `s_up = (0, π, 0, 0)` with `θ − π` wrapped to `(−π, π]`, `K` from the Riccati equation of
+//!   the upright linearisation ([`LqrDesign`], [`Config::lqr`]); `swing-up` pumps energy
+//!   (Åström–Furuta) and hands over to LQR in the capture region ([`CAPTURE_ANGLE_RAD`]).
+//!   `|u| ≤ force_limit`; `control_dt > 0` holds `u` between controller samples. A [`Kick`]
+//!   jumps the velocities by an impulse at one sample. [`Trajectory::control_force_n`] gives
+//!   `u` at each sample.
+//!
 //! # The field table
 //!
 //! Every configuration field is one row of [`FIELDS`]: name, symbol, meaning, SI unit, the
@@ -50,6 +59,7 @@
 
 mod analysis;
 mod config;
+mod control;
 mod dynamics;
 mod error;
 mod fields;
@@ -61,6 +71,12 @@ mod theory;
 
 pub use analysis::{count_direction_reversals, EnergyLedger, EnergyRow, ReversalCounter};
 pub use config::{Config, DivergenceAdvice, Trajectory, DIVERGENCE_LIMIT, MAX_SAMPLES};
+pub use control::{
+    lqr::LqrDesign,
+    riccati::RiccatiFailure,
+    swing_up::{CAPTURE_ANGLE_RAD, CAPTURE_RATE_RAD_S, RELEASE_ANGLE_RAD},
+    ControlSettings, Controller, Kick, KickTarget, LqrWeights,
+};
 pub use dynamics::{CartPendulum, Parameters};
 pub use error::{ConfigError, FieldRange};
 pub use fields::{

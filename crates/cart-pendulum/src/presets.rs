@@ -81,6 +81,7 @@ pub fn experiment(number: u8) -> Option<Experiment> {
             integrator: Integrator::SeedEuler,
             dt: 1e-3,
             duration: 20.0,
+            ..Config::default()
         },
     })
 }

@@ -75,6 +75,7 @@ fn config() -> impl Strategy<Value = Config> {
             integrator,
             dt,
             duration: dt * steps as f64,
+            ..Config::default()
         })
 }
 

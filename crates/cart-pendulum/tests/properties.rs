@@ -37,6 +37,7 @@ prop_compose! {
             dt,
             // Bounded so each case stays cheap; at least one step.
             duration: (dt * 400.0).min(2.0),
+            ..Config::default()
         }
     }
 }

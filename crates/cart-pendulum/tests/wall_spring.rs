@@ -56,6 +56,7 @@ fn released_in_a_normal_mode_the_cart_and_bob_swing_at_that_modes_linear_frequen
             integrator: Integrator::Rk4,
             dt: 1e-3,
             duration: 30.0,
+            ..Config::default()
         };
         let samples: Vec<_> = config.trajectory().unwrap().collect();
         let times: Vec<f64> = samples.iter().map(|s| s.t).collect();
@@ -106,6 +107,7 @@ fn rk4_conserves_energy_with_the_spring_to_the_spring_less_tolerance() {
         integrator: Integrator::Rk4,
         dt: 1e-3,
         duration: 20.0,
+        ..Config::default()
     };
     let model = CartPendulum::new(params).unwrap();
     let e0 = model.total_energy(&config.initial);

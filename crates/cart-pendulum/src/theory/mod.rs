@@ -15,6 +15,6 @@ pub mod convergence;
 pub mod linear;
 pub mod newton;
 pub mod response;
-mod roots;
+pub(crate) mod roots;
 pub mod stroboscope;
 pub mod terms;
