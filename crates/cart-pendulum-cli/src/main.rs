@@ -1,6 +1,7 @@
 //! `cart-pendulum`: the command line. Each subcommand is a module (`simulate.rs`, …) that
 //! takes the shared set-up flags of `setup.rs` (a preset, then one flag per field-table row).
 
+mod lqr;
 mod setup;
 mod simulate;
 
@@ -19,6 +20,8 @@ struct Cli {
 enum Command {
     /// Run one simulation and write CSV `t,x,theta,xdot,thetadot` to stdout.
     Simulate(simulate::SimulateArgs),
+    /// Print the LQR gain K for the upright and the closed-loop eigenvalues as JSON.
+    Lqr(lqr::LqrArgs),
 }
 
 /// Exit status for bad usage, as clap uses.
@@ -39,6 +42,7 @@ fn main() -> ExitCode {
     };
     match cli.command {
         Command::Simulate(args) => simulate::run(&args),
+        Command::Lqr(args) => lqr::run(&args),
     }
 }
 

@@ -18,7 +18,8 @@
 //! const rows = sim.run(20);      // Float64Array, rows [t, x, θ, ẋ, θ̇], one per Δt incl. t = 0
 //! sim.run();                     // uses config.duration (default 20 s)
 //! sim.rows();                    // Float64Array: copy of the last run's rows
-//! sim.forces();                  // Float64Array: f(t) (N) at each sample of the last run
+//! sim.forces();                  // Float64Array: total force f(t) + u (N) at each sample of the last run
+//! sim.controlForces();           // Float64Array: the controller's part u (N), zeros without one
 //! sim.sampleCount();             // rows in the last run
 //! sim.divergedAt();              // number (s) or undefined
 //! sim.divergenceMessage();       // "the integrator diverged at t = … s; lower Δt or choose RK4" or undefined
@@ -39,6 +40,7 @@
 //! integrators();   // [{ name: "seed-euler", label: "Report's Euler (faithful)" }, …]
 //! limits();        // { m1: { field, meaning, unit, min, max, minExclusive, text }, … }
 //! defaultConfig(); // the report's defaults (experiment 2 under RK4)
+//! lqr(config);     // { k: Float64Array(4), closedLoopEigenvalues: [[re, im], …], unstableRate }
 //! ```
 //!
 //! ## Teaching instruments
@@ -79,6 +81,7 @@
 //! the backing store as CSS size × devicePixelRatio and passes both, so lines stay crisp.
 #![warn(missing_docs)]
 
+mod control;
 mod input;
 mod output;
 mod scene;
@@ -86,6 +89,7 @@ mod simulator;
 mod text;
 mod theory;
 
+pub use control::lqr;
 pub use output::{default_config, fields, integrators, limits, presets};
 pub use scene::{Scene, SceneGeometry};
 pub use simulator::{Simulator, DYNAMICS_LEN, ENERGY_ROW};

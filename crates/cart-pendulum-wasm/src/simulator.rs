@@ -8,6 +8,7 @@ use js_sys::Float64Array;
 use wasm_bindgen::prelude::*;
 use web_sys::CanvasRenderingContext2d;
 
+mod control;
 mod instruments;
 pub use instruments::{DYNAMICS_LEN, ENERGY_ROW};
 
@@ -19,9 +20,9 @@ const ROW: usize = 5;
 pub struct Simulator {
     config: Config,
     rows: Vec<f64>,
-    /// f(t) at each sample, computed on first use: `run` stays pure stepping, and callers
-    /// that never ask (the benchmark, a CSV of rows only) never pay the 20 001 `sin` calls.
-    forces: core::cell::OnceCell<Vec<f64>>,
+    /// f(t) + u and u at each sample, computed on first use: `run` stays pure stepping, and
+    /// callers that never ask (the benchmark, a CSV of rows only) never pay the 20 001 `sin` calls.
+    forces: core::cell::OnceCell<control::ForceColumns>,
     diverged_at: Option<f64>,
     /// Framing of the last run, cached because every animation frame needs it.
     scene: Scene,
@@ -91,7 +92,8 @@ impl Simulator {
         Float64Array::from(&self.rows[..])
     }
 
-    /// The force f(t) (N) at each sample of the last run.
+    /// The total force on the cart (N) at each sample of the last run: `f(t)`, plus the
+    /// controller's `u` when there is one (see `controlForces`).
     pub fn forces(&self) -> Float64Array {
         Float64Array::from(self.force_column())
     }
@@ -152,14 +154,9 @@ impl Simulator {
 
 impl Simulator {
     /// The view that frames every cart position of the last run.
-    /// f(t) at each sample of the last run.
+    /// The total force on the cart, f(t) + u, at each sample of the last run.
     pub(crate) fn force_column(&self) -> &[f64] {
-        self.forces.get_or_init(|| {
-            self.rows
-                .chunks_exact(ROW)
-                .map(|row| self.config.forcing.force_n(row[0]))
-                .collect()
-        })
+        &self.force_columns().total
     }
 
     fn frame_run(&self) -> Scene {
@@ -172,8 +169,13 @@ impl Simulator {
         } else {
             (self.config.initial.q.x, self.config.initial.q.x)
         };
-        // The arrow's scale: A bounds |f| and needs no pass over the run.
-        let force_max = self.config.forcing.amplitude;
+        // The arrow's scale: A (plus the controller's limit) bounds |f + u| with no pass over the run.
+        let control = &self.config.control;
+        let force_max = self.config.forcing.amplitude
+            + match control.controller {
+                cart_pendulum::Controller::None => 0.0,
+                _ => control.force_limit_n,
+            };
         Scene::new(self.config.params.l, lo, hi, force_max)
     }
 }

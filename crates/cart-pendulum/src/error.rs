@@ -170,15 +170,14 @@ impl ConfigError {
                 out.write_str(" s: use 0 (continuous) or dt ≤ control_dt ≤ 0.1 s")
             }
             ConfigError::ControllerDesign(RiccatiFailure::Uncontrollable) => out.write_str(
-                "controller: no LQR gain exists because the upright linearisation is not \
+                "no LQR gain exists because the upright linearisation is not \
                  controllable (with g = 0 the cart force cannot turn the rod); \
                  check g, l, m1 and design_m2",
             ),
             ConfigError::ControllerDesign(RiccatiFailure::NoStabilisingSolution) => out.write_str(
-                "controller: the Riccati equation has no stabilising solution for the weights \
-                 q_x, q_theta, q_xdot, q_thetadot and r: weight every motion that is not stable \
-                 on its own (q_x > 0 unless a wall spring holds the cart, q_theta > 0) and keep \
-                 the weights within a few orders of magnitude of each other",
+                "no LQR gain: the Riccati equation has no stabilising solution for the weights \
+                 q_x, q_theta, q_xdot, q_thetadot and r; weight every motion that is not stable \
+                 on its own (q_x > 0 unless a wall spring holds the cart, and q_theta > 0)",
             ),
             ConfigError::DurationBelowStep { duration_s, dt_s } => {
                 out.write_str("duration = ")?;
