@@ -6,7 +6,7 @@ use crate::control::{kick, ControlSettings, Kick};
 use crate::dynamics::{CartPendulum, Parameters};
 use crate::error::ConfigError;
 use crate::forcing::Forcing;
-use crate::integrate::{fixed_step, CartForce, Dopri5, Dopri5Tolerances, Integrator};
+use crate::integrate::{fixed_step, Dopri5, Dopri5Tolerances, Drive, Integrator};
 use crate::state::{Sample, State};
 
 /// The most samples one stored run may hold (memory stays bounded: 40 MB as `f64` rows of 5).
@@ -195,23 +195,6 @@ pub struct Trajectory {
     control: Option<ControlLoop>,
     kick: Kick,
     kick_index: Option<usize>,
-}
-
-/// The force on the cart inside a step: the forcing, plus the controller's when there is one.
-struct Drive<'a> {
-    forcing: &'a Forcing,
-    control: Option<&'a ControlLoop>,
-}
-
-impl CartForce for Drive<'_> {
-    fn cart_force_n(&self, t_s: f64, y: &State) -> f64 {
-        let f = self.forcing.force_n(t_s);
-        // Without a controller the force is f(t) itself, so such runs are the report's to the bit.
-        match self.control {
-            None => f,
-            Some(control) => f + control.force_n(y),
-        }
-    }
 }
 
 /// An upper bound on the energy a healthy run can have: the start's energy, the whole

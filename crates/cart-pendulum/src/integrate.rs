@@ -1,5 +1,6 @@
 //! Time integrators: the report's scheme and accurate ones beside it.
 
+use crate::control::closed_loop::ControlLoop;
 use crate::dynamics::CartPendulum;
 use crate::error::ConfigError;
 use crate::forcing::Forcing;
@@ -89,44 +90,77 @@ impl Default for Dopri5Tolerances {
     }
 }
 
-/// The total horizontal force on the cart at `(t, y)`: the periodic forcing alone, or with a
-/// feedback controller's force added (which needs the state).
-pub(crate) trait CartForce {
-    /// The force (N) at time `t_s` in state `y`.
-    fn cart_force_n(&self, t_s: f64, y: &State) -> f64;
+/// The total horizontal force on the cart inside a step: the periodic forcing alone, or with
+/// a feedback controller's force added (which needs the state).
+///
+/// One concrete type rather than a generic parameter, so each integrator is compiled once
+/// (the wasm module carries one Dormand–Prince, not one per kind of force).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Drive<'a> {
+    /// `f(t)`.
+    pub(crate) forcing: &'a Forcing,
+    /// The controller, or `None`.
+    pub(crate) control: Option<&'a ControlLoop>,
 }
 
-impl CartForce for Forcing {
-    fn cart_force_n(&self, t_s: f64, _: &State) -> f64 {
-        self.force_n(t_s)
+impl Drive<'_> {
+    /// The force (N) at time `t_s` in state `y`.
+    fn force_n(&self, t_s: f64, y: &State) -> f64 {
+        let f = self.forcing.force_n(t_s);
+        // Without a controller the force is f(t) itself, so such runs are the report's to the bit.
+        match self.control {
+            None => f,
+            Some(control) => f + control.force_n(y),
+        }
+    }
+}
+
+impl<'a> From<&'a Forcing> for Drive<'a> {
+    fn from(forcing: &'a Forcing) -> Self {
+        Drive {
+            forcing,
+            control: None,
+        }
+    }
+}
+
+impl<'a> From<&Drive<'a>> for Drive<'a> {
+    fn from(drive: &Drive<'a>) -> Self {
+        *drive
     }
 }
 
 /// The time derivative of the state: `(q̇, q̈)`.
-pub(crate) fn derivative(
-    model: &CartPendulum,
-    forcing: &impl CartForce,
-    t: f64,
-    y: &State,
-) -> State {
+pub(crate) fn derivative(model: &CartPendulum, drive: &Drive, t: f64, y: &State) -> State {
     State {
         q: y.qdot,
-        qdot: model.acceleration(y, forcing.cart_force_n(t, y)),
+        qdot: model.acceleration(y, drive.force_n(t, y)),
     }
 }
 
 /// One fixed step of Δt from `(t, y)` for the fixed-step methods.
-pub(crate) fn fixed_step(
+pub(crate) fn fixed_step<'a>(
     integrator: Integrator,
     model: &CartPendulum,
-    forcing: &impl CartForce,
+    forcing: impl Into<Drive<'a>>,
+    t: f64,
+    y: &State,
+    dt: f64,
+) -> State {
+    fixed_step_with(integrator, model, &forcing.into(), t, y, dt)
+}
+
+fn fixed_step_with(
+    integrator: Integrator,
+    model: &CartPendulum,
+    forcing: &Drive,
     t: f64,
     y: &State,
     dt: f64,
 ) -> State {
     match integrator {
         Integrator::SeedEuler => {
-            let qddot = model.acceleration(y, forcing.cart_force_n(t, y));
+            let qddot = model.acceleration(y, forcing.force_n(t, y));
             // Operand order as in the report's MATLAB line, so rounding matches it:
             // q + q_dot*dt + 0.5*q_ddot*dt^2.
             State {
@@ -135,7 +169,7 @@ pub(crate) fn fixed_step(
             }
         }
         Integrator::SemiImplicitEuler => {
-            let qdot = y.qdot + model.acceleration(y, forcing.cart_force_n(t, y)) * dt;
+            let qdot = y.qdot + model.acceleration(y, forcing.force_n(t, y)) * dt;
             State {
                 q: y.q + qdot * dt,
                 qdot,
@@ -218,15 +252,15 @@ pub(crate) struct Dopri5 {
 }
 
 impl Dopri5 {
-    pub(crate) fn new(
+    pub(crate) fn new<'a>(
         model: &CartPendulum,
-        forcing: &impl CartForce,
+        forcing: impl Into<Drive<'a>>,
         t: f64,
         y: State,
         dt: f64,
         tolerances: Dopri5Tolerances,
     ) -> Self {
-        let k_last = derivative(model, forcing, t, &y);
+        let k_last = derivative(model, &forcing.into(), t, &y);
         Dopri5 {
             tolerances,
             t0: t,
@@ -251,12 +285,16 @@ impl Dopri5 {
     /// Advances with accepted steps until `t` is covered, then interpolates the state at `t`.
     /// `None` when the step size collapses, the step budget runs out, or the state stops
     /// being finite.
-    pub(crate) fn state_at(
+    pub(crate) fn state_at<'a>(
         &mut self,
         model: &CartPendulum,
-        forcing: &impl CartForce,
+        forcing: impl Into<Drive<'a>>,
         t: f64,
     ) -> Option<State> {
+        self.state_at_with(model, &forcing.into(), t)
+    }
+
+    fn state_at_with(&mut self, model: &CartPendulum, forcing: &Drive, t: f64) -> Option<State> {
         let mut attempts_left = DOPRI5_MAX_ATTEMPTS_PER_SAMPLE;
         while self.t_end() < t {
             self.step(model, forcing, &mut attempts_left)?;
@@ -273,7 +311,7 @@ impl Dopri5 {
     fn step(
         &mut self,
         model: &CartPendulum,
-        forcing: &impl CartForce,
+        forcing: &Drive,
         attempts_left: &mut u32,
     ) -> Option<()> {
         let t = self.t_end();

@@ -71,6 +71,8 @@ impl ControlLoop {
     }
 
     /// The control force (N) acting in state `y`: the held value, or the law evaluated now.
+    // Kept out of line: inlined into every integrator stage it would multiply the module's size.
+    #[inline(never)]
     pub(crate) fn force_n(&self, y: &State) -> f64 {
         match &self.hold {
             Some(hold) => hold.force_n,

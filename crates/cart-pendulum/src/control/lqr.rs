@@ -3,7 +3,7 @@
 
 use super::linalg::{eigenvalues, Mat4, ZERO};
 use super::riccati::{closed_loop, solve_care};
-use super::{ControlSettings, LqrWeights};
+use super::{saturate, ControlSettings, LqrWeights};
 use crate::dynamics::{CartPendulum, Parameters};
 use crate::error::ConfigError;
 use crate::theory::complex::Complex;
@@ -54,7 +54,7 @@ impl LqrDesign {
     /// The saturated control force `−K (s − s_up)` (N) for the linear state `s`.
     pub(crate) fn force_n(&self, s: &[f64; 4], force_limit_n: f64) -> f64 {
         let u: f64 = -self.k.iter().zip(s).map(|(k, s)| k * s).sum::<f64>();
-        u.clamp(-force_limit_n, force_limit_n)
+        saturate(u, force_limit_n)
     }
 }
 

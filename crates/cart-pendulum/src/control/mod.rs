@@ -23,6 +23,12 @@ pub mod lqr;
 pub mod riccati;
 pub mod swing_up;
 
+/// `force_n` limited to `±limit_n`. Not `f64::clamp`: its min ≤ max assertion would link
+/// Rust's float formatting into the wasm module (~20 KB) for a panic that cannot happen.
+pub(crate) fn saturate(force_n: f64, limit_n: f64) -> f64 {
+    force_n.max(-limit_n).min(limit_n)
+}
+
 /// Which feedback law pushes the cart.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Controller {

@@ -59,7 +59,7 @@ impl SwingUp {
             .design
             .inverse_dynamics(y.q, y.qdot, DVec2::new(accel, thetaddot));
         let force = tau.x - self.design.damping_force(y.qdot).x;
-        force.clamp(-force_limit_n, force_limit_n)
+        super::saturate(force, force_limit_n)
     }
 }
 
