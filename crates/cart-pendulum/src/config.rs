@@ -301,7 +301,7 @@ impl Trajectory {
         };
         self.adaptive = Some(Dopri5::new(
             &self.model,
-            &drive,
+            drive,
             t,
             self.current,
             self.dt,
@@ -326,11 +326,11 @@ impl Iterator for Trajectory {
                 control: self.control.as_ref(),
             };
             let next = match &mut self.adaptive {
-                Some(dopri) => dopri.state_at(&self.model, &drive, t),
+                Some(dopri) => dopri.state_at(&self.model, drive, t),
                 None => Some(fixed_step(
                     self.integrator,
                     &self.model,
-                    &drive,
+                    drive,
                     (i - 1) as f64 * self.dt,
                     &self.current,
                     self.dt,
