@@ -61,6 +61,11 @@
 //! `thetadot0` (all 0), `dt` (0.001 s), `duration` (20 s), `integrator` (`"seed-euler"` |
 //! `"semi-implicit-euler"` | `"rk4"` | `"dopri5"`, default `"rk4"`).
 //!
+//! The `control` group (see README, "The controller"): `controller` (`"none"` | `"lqr"` |
+//! `"swing-up"`), `q_x`, `q_theta`, `q_xdot`, `q_thetadot` (10, 100, 1, 1), `r` (1),
+//! `force_limit` (20 N), `control_dt` (0 s: continuous), `design_m2` (0: the plant's m2),
+//! `kick_time` (s), `kick_impulse` (0 N·s: no kick), `kick_at` (`"bob"` | `"cart"`).
+//!
 //! ## Errors
 //!
 //! A bad config or duration throws a JS `Error` whose message names the field and its
