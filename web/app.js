@@ -49,7 +49,12 @@ function start(wasm) {
 
   const plots = createPlots((t) => seek(t));
   const sceneView = createSceneView($('scene'), $('follow-cart'));
-  const instruments = mountInstruments($('instruments'), { seek: (t) => seek(t), plots });
+  const instruments = mountInstruments($('instruments'), {
+    seek: (t) => seek(t),
+    plots,
+    load: (config) => applyConfig(config),
+    edit: (config) => editConfig(config),
+  });
   const compare = createCompare({
     runA: () => runA,
     presets: presetList,
@@ -114,6 +119,14 @@ function start(wasm) {
   /** Makes `config` (any subset of fields; the rest default) run A, as a preset or link asks. */
   function applyConfig(config) {
     playback.time = 0;
+    simulate(config);
+    controls.clearErrors();
+    controls.show(runA.config);
+    markPreset();
+  }
+
+  /** Makes `config` run A keeping the playback time (a Kick acts at it). Throws the core's Error. */
+  function editConfig(config) {
     simulate(config);
     controls.clearErrors();
     controls.show(runA.config);

@@ -1,15 +1,17 @@
 // The teaching instruments, in page order. Each module exports
 // `create(container, ctx) → { update(runA, runB), drawAt(t_s), plots?() }`: `update` gets
 // new runs (B is null outside compare mode), `drawAt` the playback time, and `ctx` is
-// `{ seek(t_s), plots }` (plots: the page's time plots). Adding an instrument is one file
+// `{ seek(t_s), plots, load(config), edit(config) }` (plots: the page's time plots; `load`
+// starts a new set-up from t = 0, `edit` changes the running one keeping the playback time). Adding an instrument is one file
 // and one line here.
 import * as energy from './energy.js';
 import * as drift from './drift.js';
 import * as phase from './phase.js';
 import * as dynamics from './dynamics.js';
 import * as reversals from './reversals.js';
+import * as control from './control.js';
 
-const INSTRUMENTS = [energy, drift, phase, dynamics, reversals];
+const INSTRUMENTS = [control, energy, drift, phase, dynamics, reversals];
 
 /**
  * Builds every instrument into `container`. New runs are analysed in the next animation

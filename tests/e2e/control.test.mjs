@@ -1,0 +1,127 @@
+// The Control panel: its set-ups run the core's controllers (the pendulum ends upright),
+// K and the closed-loop eigenvalues shown are the binding's `lqr()` for the running config,
+// an unstable design says so, the controller's force is plotted, and Kick recomputes the run
+// from the playback time without changing what came before it.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { sharedBrowser, openReadyPage } from './support/browser.mjs';
+
+const browser = sharedBrowser();
+
+/** Clicks a Control set-up and waits for its run. */
+async function choose(page, id, controller) {
+  await page.locator(`#control-preset-${id}`).click();
+  await page.waitForFunction((c) => window.cartPendulum.config().controller === c, controller);
+}
+
+/** |θ − π| wrapped, and x, at the run's last sample. */
+const END = `(() => {
+  const rows = window.cartPendulum.rows();
+  const n = rows.length / 5 - 1;
+  const theta = rows[5 * n + 2];
+  const off = Math.abs(Math.atan2(Math.sin(theta - Math.PI), Math.cos(theta - Math.PI)));
+  return { off, x: rows[5 * n + 1], t: rows[5 * n] };
+})()`;
+
+test('the balance set-up runs LQR to the upright and shows K and stable eigenvalues from lqr()', async () => {
+  const page = await openReadyPage(browser());
+  try {
+    await choose(page, 'balance', 'lqr');
+    const end = await page.evaluate(END);
+    assert.ok(end.off < 1e-3 && Math.abs(end.x) < 0.05, JSON.stringify(end));
+    const shown = await page.evaluate(() => [0, 1, 2, 3].map((i) => Number(document.getElementById(`control-k-${i}`).textContent)));
+    const k = await page.evaluate(async () => {
+      const { lqr } = await import('./pkg/cart_pendulum_wasm.js');
+      return Array.from(lqr(window.cartPendulum.config()).k);
+    });
+    // Shown to four significant digits.
+    shown.forEach((v, i) => assert.ok(Math.abs(v - k[i]) <= 5e-4 * Math.abs(k[i]), `K[${i}] ${v} vs ${k[i]}`));
+    assert.equal(await page.locator('#control-unstable').isHidden(), true);
+    const eigenvalues = await page.locator('#control-eigenvalues').textContent();
+    assert.equal(eigenvalues.split(',').length, 4, eigenvalues);
+    // The controller's force is plotted, and stays within the force limit.
+    const u = await page.evaluate(() => Array.from(window.cartPendulum.simulator.controlForces()));
+    assert.ok(u.every((v) => Math.abs(v) <= 20) && Math.abs(u[0]) > 1);
+    const plotted = await page.evaluate(() => window.cartPendulum.teaching.instrumentPlots().control.data[1].length);
+    assert.ok(plotted > 10);
+    assert.deepEqual(page.consoleErrors, []);
+  } finally {
+    await page.close();
+  }
+});
+
+test('swing-up from hanging reaches the upright and the robustness set-up holds the heavier bob', async () => {
+  const page = await openReadyPage(browser());
+  try {
+    await choose(page, 'swing-up', 'swing-up');
+    const swung = await page.evaluate(END);
+    assert.ok(swung.off < 0.05 && swung.t === 20, JSON.stringify(swung));
+    await choose(page, 'robust', 'lqr');
+    const config = await page.evaluate(() => window.cartPendulum.config());
+    assert.equal(config.m2, 0.6);
+    assert.equal(config.design_m2, 0.3);
+    assert.ok((await page.evaluate(END)).off < 1e-3);
+    assert.equal(await page.locator('#control-unstable').isHidden(), true);
+  } finally {
+    await page.close();
+  }
+});
+
+test('a design far from the plant says the closed loop is unstable instead of pretending', async () => {
+  const page = await openReadyPage(browser());
+  try {
+    await choose(page, 'balance', 'lqr');
+    await page.locator('#m2-number').fill('3');
+    await page.waitForFunction(() => window.cartPendulum.config().m2 === 3);
+    await page.locator('#design_m2-number').fill('0.05');
+    await page.waitForFunction(() => window.cartPendulum.config().design_m2 === 0.05);
+    const warning = page.locator('#control-unstable');
+    await warning.waitFor({ state: 'visible' });
+    assert.match(await warning.textContent(), /Unstable closed loop/);
+    // Back to a design for the plant: the warning goes.
+    await page.locator('#design_m2-number').fill('0');
+    await page.waitForFunction(() => window.cartPendulum.config().design_m2 === 0);
+    await warning.waitFor({ state: 'hidden' });
+  } finally {
+    await page.close();
+  }
+});
+
+test('weights with no stabilising gain are refused next to the controller, keeping the last run', async () => {
+  const page = await openReadyPage(browser());
+  try {
+    await choose(page, 'balance', 'lqr');
+    await page.locator('#q_x-number').fill('0');
+    const error = page.locator('#controller-error, #q_x-error');
+    await page.waitForFunction(() => /q_x/.test(document.getElementById('controller-error')?.textContent + document.getElementById('q_x-error')?.textContent));
+    assert.match((await error.allTextContents()).join(' '), /Riccati/);
+    assert.equal(await page.evaluate(() => window.cartPendulum.config().q_x), 10);
+  } finally {
+    await page.close();
+  }
+});
+
+test('Kick at the playback time recomputes the run from there and leaves the samples before it alone', async () => {
+  const page = await openReadyPage(browser());
+  try {
+    await choose(page, 'balance', 'lqr');
+    const before = await page.evaluate(() => Array.from(window.cartPendulum.rows()));
+    await page.evaluate(() => document.getElementById('scrubber').value = '4');
+    await page.locator('#scrubber').dispatchEvent('input');
+    await page.waitForFunction(() => Math.abs(window.cartPendulum.playbackTime() - 4) < 1e-9);
+    await page.locator('#control-kick').click();
+    await page.waitForFunction(() => window.cartPendulum.config().kick_impulse !== 0);
+    const config = await page.evaluate(() => window.cartPendulum.config());
+    assert.equal(config.kick_time, 4);
+    assert.equal(config.kick_impulse, 0.5);
+    assert.equal(await page.evaluate(() => window.cartPendulum.playbackTime()), 4);
+    const after = await page.evaluate(() => Array.from(window.cartPendulum.rows()));
+    const kick = 4000 * 5;
+    assert.deepEqual(after.slice(0, kick), before.slice(0, kick));
+    assert.notDeepEqual(after.slice(kick, kick + 5), before.slice(kick, kick + 5));
+    // LQR catches it again.
+    assert.ok((await page.evaluate(END)).off < 1e-2);
+  } finally {
+    await page.close();
+  }
+});
