@@ -52,7 +52,7 @@ function build(box, ctx, kick) {
   kickButton.addEventListener('click', kick);
   element(box, 'p', 'control-status', 'note').setAttribute('role', 'status');
 
-  const design = element(box, 'div', 'control-design', 'readouts');
+  const design = element(box, 'div', 'control-design', '');
   const kLine = element(design, 'p', '', '');
   kLine.append('K = [ ');
   K_UNITS.forEach((unit, i) => {

@@ -280,10 +280,9 @@ impl Trajectory {
     fn at_sample(&mut self, index: usize) {
         let mut restart = false;
         if self.kick_index == Some(index) {
-            let before = self.model.total_energy(&self.current);
             self.current = kick::apply(&self.model, &self.kick, &self.current);
-            let gained = self.model.total_energy(&self.current) - before;
-            self.energy_allowance.base_j += gained.max(0.0);
+            // The energy after the kick bounds what it added (energy is never negative).
+            self.energy_allowance.base_j += self.model.total_energy(&self.current);
             restart = true;
         }
         if let Some(control) = &mut self.control {

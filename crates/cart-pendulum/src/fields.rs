@@ -392,7 +392,7 @@ pub const FIELDS: &[Field] = &[
     number("control_dt", "Δt_c", "Control period", "controller hold period (0: continuous)", "s",
         Control, (0.0, false, 0.1), 0.0, si("s"), None,
         |c| c.control.control_dt_s, |c, v| c.control.control_dt_s = v),
-    number("design_m2", "m₂ design", "Design pendulum mass",
+    number("design_m2", "m₂,d", "Design pendulum mass",
         "pendulum mass the controller is designed for (0: the plant's m2)", "kg", Control,
         (0.0, false, 1000.0), 0.0, si("kg"), slider(0.0, 5.0, 0.05),
         |c| c.control.design_m2_kg, |c, v| c.control.design_m2_kg = v),
@@ -405,7 +405,7 @@ pub const FIELDS: &[Field] = &[
     Field {
         name: "kick_at",
         symbol: "kick at",
-        label: "Kick",
+        label: "Kick at",
         meaning: "where the kick acts",
         unit: "",
         group: Control,

@@ -36,7 +36,7 @@ impl LqrDesign {
         for (ki, row) in k.iter_mut().zip(&p) {
             *ki = row.iter().zip(design.b).map(|(p, b)| p * b).sum::<f64>() / r;
         }
-        let plant = Linearization::of(&CartPendulum::new_unchecked(*params), Equilibrium::Up);
+        let plant = upright(*params);
         Ok(LqrDesign {
             k,
             p,
@@ -56,6 +56,12 @@ impl LqrDesign {
         let u: f64 = -self.k.iter().zip(s).map(|(k, s)| k * s).sum::<f64>();
         saturate(u, force_limit_n)
     }
+}
+
+/// The linearisation about the upright; one out-of-line copy serves the design and the plant.
+#[inline(never)]
+fn upright(params: Parameters) -> Linearization {
+    Linearization::of(&CartPendulum::new_unchecked(params), Equilibrium::Up)
 }
 
 /// `Q = diag(q_x, q_θ, q_ẋ, q_θ̇)`.

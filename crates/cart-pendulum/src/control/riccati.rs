@@ -29,8 +29,8 @@ const MAX_NEWTON_STEPS: usize = 60;
 /// Newton has converged when a step changes `P` by less than this, relative to `P`.
 const NEWTON_TOLERANCE: f64 = 1e-13;
 
-/// A controllability matrix whose determinant is this small relative to the product of
-/// its column norms (Hadamard's bound) counts as singular: the force cannot steer every state.
+/// A controllability matrix (unit columns) whose smallest pivot is this small counts as
+/// singular: the force cannot steer every state.
 const CONTROLLABILITY_TOLERANCE: f64 = 1e-10;
 
 /// The Riccati residual, relative to the size of its terms, that a solution must reach.
@@ -97,48 +97,25 @@ pub(crate) fn closed_loop(a: &Mat4, b: &[f64; 4], k: &[f64; 4]) -> Mat4 {
     out
 }
 
-/// Kalman's rank test as a determinant: `det [B, AB, A²B, A³B]` against Hadamard's bound.
+/// Kalman's rank test on `[B, AB, A²B, A³B]` with each column scaled to unit length: the
+/// smallest elimination pivot, relative to the largest entry, must stay clear of rounding.
 fn controllable(a: &Mat4, b: &[f64; 4]) -> bool {
     let mut columns = [*b; 4];
     for i in 1..4 {
         columns[i] = mul_vec(a, &columns[i - 1]);
     }
-    let hadamard: f64 = columns.iter().map(|c| libm::sqrt(dot(c, c))).product();
-    // Column-major storage of the same matrix has the same determinant.
+    // Stored column by column: the transpose has the same rank.
     let mut m = [0.0; 16];
     for (chunk, c) in m.chunks_exact_mut(4).zip(&columns) {
-        chunk.copy_from_slice(c);
-    }
-    let det = determinant(&mut m);
-    hadamard > 0.0 && (det.abs() / hadamard) > CONTROLLABILITY_TOLERANCE
-}
-
-/// The determinant of the 4×4 row-major `m` (destroyed) by elimination with partial pivoting.
-fn determinant(m: &mut [f64; 16]) -> f64 {
-    let mut det = 1.0;
-    for col in 0..4 {
-        let pivot_row = (col..4)
-            .max_by(|&i, &j| m[i * 4 + col].abs().total_cmp(&m[j * 4 + col].abs()))
-            .unwrap_or(col);
-        if pivot_row != col {
-            for k in 0..4 {
-                m.swap(pivot_row * 4 + k, col * 4 + k);
-            }
-            det = -det;
+        let norm = libm::sqrt(dot(c, c));
+        if norm == 0.0 {
+            return false;
         }
-        let pivot = m[col * 4 + col];
-        if pivot == 0.0 {
-            return 0.0;
-        }
-        det *= pivot;
-        for row in col + 1..4 {
-            let factor = m[row * 4 + col] / pivot;
-            for k in col..4 {
-                m[row * 4 + k] -= factor * m[col * 4 + k];
-            }
+        for (v, c) in chunk.iter_mut().zip(c) {
+            *v = c / norm;
         }
     }
-    det
+    solve_in_place(&mut m, 4, &mut [], 0).is_some_and(|pivot| pivot > CONTROLLABILITY_TOLERANCE)
 }
 
 /// Bass's stabilising gain `K₀ = Bᵀ Z⁻¹` (see the module docs).
