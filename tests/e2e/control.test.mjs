@@ -125,3 +125,48 @@ test('Kick at the playback time recomputes the run from there and leaves the sam
     await page.close();
   }
 });
+
+test('Balance it yourself steps live from 3° off upright, the timer runs, and untouched it falls and sets a best time', async () => {
+  const page = await openReadyPage(browser());
+  try {
+    await page.locator('#live-start').click();
+    // Live: the angle readout moves away from −3° as the frames step the core.
+    await page.waitForFunction(() => Number(document.getElementById('live-timer').textContent) > 0.2);
+    const angle = Number(await page.locator('#live-angle').textContent());
+    assert.ok(Math.abs(angle) > 3, `θ − 180° = ${angle}`);
+    // With no push the upright is unstable: it leaves 30° within a few seconds.
+    await page.waitForFunction(() => /Fell after/.test(document.getElementById('live-status').textContent), null, { timeout: 30_000 });
+    const best = Number(await page.locator('#live-best').textContent());
+    const timer = Number(await page.locator('#live-timer').textContent());
+    assert.ok(best > 0 && best === timer, `best ${best}, timer ${timer}`);
+    // The scrolling plot holds the live samples.
+    const n = await page.evaluate(() => window.cartPendulum.teaching.instrumentPlots().live.data[0].length);
+    assert.ok(n > 5, `${n} live samples plotted`);
+    assert.deepEqual(page.consoleErrors, []);
+  } finally {
+    await page.close();
+  }
+});
+
+test('holding → pushes the cart right and holding the on-screen ◀ button pushes it left', async () => {
+  const page = await openReadyPage(browser());
+  try {
+    await page.locator('#live-start').click();
+    await page.keyboard.down('ArrowRight');
+    await page.waitForFunction(() => Number(document.getElementById('live-timer').textContent) > 0.15);
+    await page.keyboard.up('ArrowRight');
+    const pushes = await page.evaluate(() => window.cartPendulum.teaching.instrumentPlots().live.data[2]);
+    assert.ok(pushes.some((f) => f === 20), 'a +20 N push was recorded');
+    await page.locator('#live-start').click();
+    const button = page.locator('#live-left');
+    await button.hover();
+    await page.mouse.down();
+    await page.waitForFunction(() => Number(document.getElementById('live-timer').textContent) > 0.15);
+    await page.mouse.up();
+    const left = await page.evaluate(() => window.cartPendulum.teaching.instrumentPlots().live.data[2]);
+    assert.ok(left.some((f) => f === -20), 'a −20 N push was recorded');
+    assert.ok(!left.some((f) => f === 20), 'the restart cleared the earlier run');
+  } finally {
+    await page.close();
+  }
+});

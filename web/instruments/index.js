@@ -10,8 +10,9 @@ import * as phase from './phase.js';
 import * as dynamics from './dynamics.js';
 import * as reversals from './reversals.js';
 import * as control from './control.js';
+import * as live from './live.js';
 
-const INSTRUMENTS = [control, energy, drift, phase, dynamics, reversals];
+const INSTRUMENTS = [control, live, energy, drift, phase, dynamics, reversals];
 
 /**
  * Builds every instrument into `container`. New runs are analysed in the next animation
