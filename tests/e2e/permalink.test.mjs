@@ -26,6 +26,18 @@ const STATE = {
   dt: 0.002,
   duration: 5,
   integrator: 'dopri5',
+  controller: 'lqr',
+  q_x: 12.5,
+  q_theta: 90,
+  q_xdot: 1.5,
+  q_thetadot: 0.5,
+  r: 0.1 + 0.2,
+  force_limit: 15,
+  control_dt: 0.004,
+  design_m2: 0.35,
+  kick_time: 2.5,
+  kick_impulse: -0.25,
+  kick_at: 'cart',
 };
 // Fields whose box shows degrees (or degrees per second) while the link holds radians.
 const DEGREES = new Set(['phase', 'theta0', 'thetadot0']);
