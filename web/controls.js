@@ -32,9 +32,10 @@ function numericControl(field) {
   div.append(make('label', { id: `${field.name}-label`, for: field.name }, labelText(field)));
   if (field.slider) {
     const pair = make('div', { class: 'pair' });
-    const { min, max, step } = field.slider;
+    const { min, max, step, log } = field.slider;
+    const [lo, hi] = log ? [Math.log10(min), Math.log10(max)] : [min, max];
     pair.append(
-      make('input', { id: field.name, type: 'range', min: String(min), max: String(max), step: String(step), 'aria-describedby': `${field.name}-error` }),
+      make('input', { id: field.name, type: 'range', min: String(lo), max: String(hi), step: String(step), 'aria-describedby': `${field.name}-error` }),
       numberBox(field, `${field.name}-number`, true),
     );
     div.append(pair);
@@ -66,6 +67,17 @@ function choiceControl(field) {
 }
 
 const $ = (id) => document.getElementById(id);
+
+/** The display value a slider's position stands for (a log slider moves in decades). */
+function sliderValue(field, position) {
+  return field.slider.log ? Number((10 ** position).toPrecision(3)) : position;
+}
+
+/** The slider position for a display value (a log slider clamps 0 to its left end). */
+function sliderPosition(field, shown) {
+  if (!field.slider.log) return String(shown);
+  return String(shown > 0 ? Math.log10(shown) : Math.log10(field.slider.min));
+}
 
 /**
  * Builds every field's control into `form`. `apply(name, value)` makes the run the controls
@@ -117,10 +129,10 @@ export function createControls(form, { apply }) {
       // An empty or half-typed box is NaN, which the core refuses with the field's range.
       // Leaving a box that holds a refused value keeps the message and the run as it was.
       const shown = typed.valueAsNumber;
-      if (commit(field, toSi(field, shown)) && slider) slider.value = String(shown);
+      if (commit(field, toSi(field, shown)) && slider) slider.value = sliderPosition(field, shown);
     });
     slider?.addEventListener('input', () => {
-      const shown = Number(slider.value);
+      const shown = sliderValue(field, Number(slider.value));
       typed.value = tidy(shown);
       commit(field, toSi(field, shown));
     });
@@ -144,7 +156,7 @@ export function createControls(form, { apply }) {
         }
         const shown = tidy(toDisplay(field, value));
         if (field.slider) {
-          $(field.name).value = shown;
+          $(field.name).value = sliderPosition(field, Number(shown));
           $(`${field.name}-number`).value = shown;
         } else {
           $(field.name).value = shown;

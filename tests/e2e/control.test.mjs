@@ -170,3 +170,24 @@ test('holding → pushes the cart right and holding the on-screen ◀ button pus
     await page.close();
   }
 });
+
+test('the weight sliders move in decades: End and Home reach 1000 and 0.01, and the box shows the value', async () => {
+  const page = await openReadyPage(browser());
+  try {
+    await page.locator('#q_theta').focus();
+    await page.keyboard.press('End');
+    await page.waitForFunction(() => window.cartPendulum.config().q_theta === 1000);
+    assert.equal(await page.locator('#q_theta-number').inputValue(), '1000');
+    await page.keyboard.press('Home');
+    await page.waitForFunction(() => window.cartPendulum.config().q_theta === 0.01);
+    // One step right is a hundredth of a decade: ×1.023, shown to three digits.
+    await page.keyboard.press('ArrowRight');
+    await page.waitForFunction(() => window.cartPendulum.config().q_theta === 0.0102);
+    // A typed weight puts the slider at its logarithm.
+    await page.locator('#r-number').fill('10');
+    await page.waitForFunction(() => window.cartPendulum.config().r === 10);
+    assert.equal(Number(await page.locator('#r').inputValue()), 1);
+  } finally {
+    await page.close();
+  }
+});

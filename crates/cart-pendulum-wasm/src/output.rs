@@ -85,7 +85,10 @@ impl Serialize for FieldView<'_> {
                 out.serialize_field("minExclusive", &n.range.min_exclusive)?;
                 out.serialize_field("text", &crate::text::range_text(&n.range))?;
                 out.serialize_field("display", &Display(n.display.unit, n.display.scale))?;
-                out.serialize_field("slider", &n.slider.map(|s| Step(s.min, s.max, s.step)))?;
+                out.serialize_field(
+                    "slider",
+                    &n.slider.map(|s| Step(s.min, s.max, s.step, s.log)),
+                )?;
             }
             FieldKind::Choice(c) => {
                 out.serialize_field("kind", "choice")?;
@@ -111,14 +114,15 @@ impl Serialize for Display {
 }
 
 /// `{ min, max, step }`.
-struct Step(f64, f64, f64);
+struct Step(f64, f64, f64, bool);
 
 impl Serialize for Step {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let mut out = s.serialize_struct("Slider", 3)?;
+        let mut out = s.serialize_struct("Slider", 4)?;
         out.serialize_field("min", &self.0)?;
         out.serialize_field("max", &self.1)?;
         out.serialize_field("step", &self.2)?;
+        out.serialize_field("log", &self.3)?;
         out.end()
     }
 }
@@ -126,7 +130,7 @@ impl Serialize for Step {
 /// The field table, in order: one object per config field,
 /// `{ name, symbol, label, meaning, group, unit, kind, default, … }` where a `"number"`
 /// field adds `min, max, minExclusive, text` (its allowed range), `display: { unit, scale }`
-/// (the page shows SI value × scale in that unit) and `slider: { min, max, step } | null`
+/// (the page shows SI value × scale in that unit) and `slider: { min, max, step, log } | null` (`log`: even in log₁₀ of the value, `step` in decades)
 /// (in display units; null for typed-only fields), and a `"choice"` field adds
 /// `choices: [{ name, label }]`. `group` is `system`, `forcing`, `initial` or `simulation`.
 #[wasm_bindgen]

@@ -121,6 +121,21 @@ fn a_riccati_solve_that_fails_throws_an_error_naming_the_controller_and_its_weig
 }
 
 #[wasm_bindgen_test]
+fn the_weights_sliders_are_logarithmic_and_the_other_control_sliders_linear() {
+    let list = Array::from(&cart_pendulum_wasm::fields());
+    for row in list.iter() {
+        let name = get(&row, "name").as_string().unwrap();
+        let slider = get(&row, "slider");
+        if slider.is_null() || slider.is_undefined() {
+            continue;
+        }
+        let log = get(&slider, "log").as_bool().unwrap();
+        let weight = ["q_x", "q_theta", "q_xdot", "q_thetadot", "r"].contains(&name.as_str());
+        assert_eq!(log, weight, "{name}");
+    }
+}
+
+#[wasm_bindgen_test]
 fn controller_fields_are_validated_and_named_like_every_other_field() {
     let cases: [(&str, JsValue, &str); 4] = [
         ("controller", "pid".into(), "controller"),

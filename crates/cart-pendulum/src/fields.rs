@@ -60,8 +60,10 @@ pub struct Slider {
     pub min: f64,
     /// Right end.
     pub max: f64,
-    /// Step.
+    /// Step (in decades when `log`).
     pub step: f64,
+    /// The slider moves evenly in log₁₀ of the value (weights spanning decades); `min > 0`.
+    pub log: bool,
 }
 
 /// A numeric field: its allowed range (which also names it), default and accessors.
@@ -207,7 +209,22 @@ const fn degrees(unit: &'static str) -> DisplayUnit {
 }
 
 const fn slider(min: f64, max: f64, step: f64) -> Option<Slider> {
-    Some(Slider { min, max, step })
+    Some(Slider {
+        min,
+        max,
+        step,
+        log: false,
+    })
+}
+
+/// A slider even in log₁₀ of the value, from `min` to `max` in steps of 0.01 decade.
+const fn log_slider(min: f64, max: f64) -> Option<Slider> {
+    Some(Slider {
+        min,
+        max,
+        step: 0.01,
+        log: true,
+    })
 }
 
 const WAVEFORMS: &[Choice] = &[
@@ -371,20 +388,20 @@ pub const FIELDS: &[Field] = &[
         }),
     },
     number("q_x", "q_x", "Weight on x", "LQR weight on cart position", "1/m²", Control,
-        (0.0, false, 1e6), 10.0, si("1/m²"), slider(0.01, 1000.0, 0.01),
+        (0.0, false, 1e6), 10.0, si("1/m²"), log_slider(0.01, 1000.0),
         |c| c.control.weights.q_x_per_m2, |c, v| c.control.weights.q_x_per_m2 = v),
     number("q_theta", "q_θ", "Weight on θ", "LQR weight on angle from upright", "1/rad²",
-        Control, (0.0, false, 1e6), 100.0, si("1/rad²"), slider(0.01, 1000.0, 0.01),
+        Control, (0.0, false, 1e6), 100.0, si("1/rad²"), log_slider(0.01, 1000.0),
         |c| c.control.weights.q_theta_per_rad2, |c, v| c.control.weights.q_theta_per_rad2 = v),
     number("q_xdot", "q_ẋ", "Weight on ẋ", "LQR weight on cart velocity", "s²/m²", Control,
-        (0.0, false, 1e6), 1.0, si("s²/m²"), slider(0.01, 1000.0, 0.01),
+        (0.0, false, 1e6), 1.0, si("s²/m²"), log_slider(0.01, 1000.0),
         |c| c.control.weights.q_xdot_s2_per_m2, |c, v| c.control.weights.q_xdot_s2_per_m2 = v),
     number("q_thetadot", "q_θ̇", "Weight on θ̇", "LQR weight on angular velocity", "s²/rad²",
-        Control, (0.0, false, 1e6), 1.0, si("s²/rad²"), slider(0.01, 1000.0, 0.01),
+        Control, (0.0, false, 1e6), 1.0, si("s²/rad²"), log_slider(0.01, 1000.0),
         |c| c.control.weights.q_thetadot_s2_per_rad2,
         |c, v| c.control.weights.q_thetadot_s2_per_rad2 = v),
     number("r", "r", "Weight on u", "LQR weight on control force", "1/N²", Control,
-        (0.0, true, 1e6), 1.0, si("1/N²"), slider(0.001, 100.0, 0.001),
+        (0.0, true, 1e6), 1.0, si("1/N²"), log_slider(0.001, 100.0),
         |c| c.control.weights.r_per_n2, |c, v| c.control.weights.r_per_n2 = v),
     number("force_limit", "u_max", "Force limit", "control force limit", "N", Control,
         (0.0, true, 1000.0), 20.0, si("N"), slider(1.0, 100.0, 0.5),
