@@ -34,7 +34,7 @@ function pushButton(parent, id, text, label) {
 /** The live panel. It steps only while started; the page's own run and playback are untouched. */
 export function create(container) {
   const box = panel(container, 'live', 'Balance it yourself');
-  element(box, 'p', '', 'note', 'Hold ← or → (or the buttons) to push the cart with ± the force limit. Keep the pendulum within 30° of upright as long as you can; it starts 3° off.');
+  element(box, 'p', '', 'note', 'Hold ← or → (or the buttons) to push the cart with ± the force limit. Keep the pendulum within 30° of upright as long as you can; it starts 3° off. The upright grows away at √(g (m₁ + m₂)/(m₁ l)) per second: a longer rod (l) gives you more time.');
   const bar = element(box, 'div', '', 'export-buttons');
   const start = element(bar, 'button', 'live-start', '', 'Start');
   start.type = 'button';
