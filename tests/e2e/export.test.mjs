@@ -26,7 +26,7 @@ test("the CSV of experiment 2 under the report's Euler is Simulator.run's rows, 
     // A `#` line names the run's config, every field in SI units, then the header.
     assert.match(comment, /^# m1 = 1 kg, m2 = 0\.3 kg, l = 0\.5 m, /);
     assert.match(comment, /, waveform = sin, /);
-    assert.match(comment, /, integrator = seed-euler$/);
+    assert.match(comment, /, integrator = seed-euler, controller = none, /);
     assert.equal(lines[0], 't,x,theta,xdot,thetadot,f,E');
     assert.equal(lines.length - 1, 20001, 'one row per Δt from t = 0 to 20 s');
 
