@@ -50,7 +50,12 @@ function start(wasm) {
 
   const plots = createPlots((t) => seek(t));
   const sceneView = createSceneView($('scene'), $('follow-cart'));
-  const instruments = mountInstruments($('instruments'), { seek: (t) => seek(t), plots, edit: (changes) => editFields(changes) });
+  const instruments = mountInstruments($('instruments'), {
+    seek: (t) => seek(t),
+    plots,
+    load: (config) => applyConfig(config),
+    edit: (changes) => editFields(changes),
+  });
   const compare = createCompare({
     runA: () => runA,
     presets: presetList,

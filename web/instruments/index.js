@@ -1,9 +1,9 @@
 // The teaching instruments, in page order. Each module exports
 // `create(container, ctx) → { update(runA, runB), drawAt(t_s), plots?() }`: `update` gets
 // new runs (B is null outside compare mode), `drawAt` the playback time, and `ctx` is
-// `{ seek(t_s), plots, edit(changes) }` (plots: the page's time plots; edit writes field
-// values, SI, into the run the controls edit). Adding an instrument is one file and one
-// line here.
+// `{ seek(t_s), plots, load(config), edit(changes) }` (plots: the page's time plots; `load`
+// starts a new set-up from t = 0; `edit` writes field values, SI, into the run the controls
+// edit, keeping the playback time). Adding an instrument is one file and one line here.
 import * as energy from './energy.js';
 import * as drift from './drift.js';
 import * as phase from './phase.js';
@@ -16,8 +16,11 @@ import * as convergence from './convergence.js';
 import * as strobe from './strobe.js';
 import * as regimeMap from './regime-map.js';
 import * as frequencyResponse from './frequency-response.js';
+import * as control from './control.js';
+import * as live from './live.js';
 
 const INSTRUMENTS = [
+  control, live,
   energy, drift, phase, dynamics, reversals,
   regimeMap, frequencyResponse,
   linear, newton, terms, convergence, strobe,

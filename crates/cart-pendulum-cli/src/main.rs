@@ -3,6 +3,7 @@
 
 mod convergence;
 mod linearize;
+mod lqr;
 mod setup;
 mod simulate;
 mod sweep;
@@ -30,6 +31,8 @@ enum Command {
     /// Run the set-up over a grid of one or two fields (--over) and write CSV: the swept
     /// fields, then one column per measure, one row per cell.
     Sweep(sweep::SweepArgs),
+    /// Print the LQR gain K for the upright and the closed-loop eigenvalues as JSON.
+    Lqr(lqr::LqrArgs),
 }
 
 /// Exit status for bad usage, as clap uses.
@@ -53,6 +56,7 @@ fn main() -> ExitCode {
         Command::Linearize(args) => linearize::run(&args),
         Command::Convergence(args) => convergence::run(&args),
         Command::Sweep(args) => sweep::run(&args),
+        Command::Lqr(args) => lqr::run(&args),
     }
 }
 

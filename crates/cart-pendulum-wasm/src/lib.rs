@@ -18,7 +18,8 @@
 //! const rows = sim.run(20);      // Float64Array, rows [t, x, θ, ẋ, θ̇], one per Δt incl. t = 0
 //! sim.run();                     // uses config.duration: run(d) stored d there, so 20 s again
 //! sim.rows();                    // Float64Array: copy of the last run's rows
-//! sim.forces();                  // Float64Array: f(t) (N) at each sample of the last run
+//! sim.forces();                  // Float64Array: total force f(t) + u (N) at each sample of the last run
+//! sim.controlForces();           // Float64Array: the controller's part u (N), zeros without one
 //! sim.sampleCount();             // rows in the last run
 //! sim.divergedAt();              // number (s) or undefined
 //! sim.divergenceMessage();       // "the integrator diverged at t = … s; …" with advice, or undefined
@@ -41,6 +42,7 @@
 //! integrators();   // [{ name: "seed-euler", label: "Report's Euler (faithful)" }, …]
 //! limits();        // { m1: { field, meaning, unit, min, max, minExclusive, text }, … }
 //! defaultConfig(); // the report's defaults (experiment 2 under RK4)
+//! lqr(config);     // { k: Float64Array(4), closedLoopEigenvalues: [[re, im], …], unstableRate }
 //! ```
 //!
 //! ## Teaching instruments
@@ -60,6 +62,11 @@
 //! (0.5 Hz), `phase` (0 rad), `waveform` (`"sin"` | `"cos"`), `x0`, `theta0`, `xdot0`,
 //! `thetadot0` (all 0), `dt` (0.001 s), `duration` (20 s), `integrator` (`"seed-euler"` |
 //! `"semi-implicit-euler"` | `"rk4"` | `"dopri5"`, default `"rk4"`).
+//!
+//! The `control` group (see README, "The controller"): `controller` (`"none"` | `"lqr"` |
+//! `"swing-up"`), `q_x`, `q_theta`, `q_xdot`, `q_thetadot` (10, 100, 1, 1), `r` (1),
+//! `force_limit` (20 N), `control_dt` (0 s: continuous), `design_m2` (0: the plant's m2),
+//! `kick_time` (s), `kick_impulse` (0 N·s: no kick), `kick_at` (`"bob"` | `"cart"`).
 //!
 //! ## Errors
 //!
@@ -81,6 +88,7 @@
 //! the backing store as CSS size × devicePixelRatio and passes both, so lines stay crisp.
 #![warn(missing_docs)]
 
+mod control;
 mod input;
 mod output;
 mod scene;
@@ -89,6 +97,7 @@ mod sweep;
 mod text;
 mod theory;
 
+pub use control::lqr;
 pub use output::{default_config, fields, integrators, limits, presets};
 pub use scene::{Scene, SceneGeometry};
 pub use simulator::{Simulator, DYNAMICS_LEN, ENERGY_ROW};
