@@ -24,14 +24,20 @@ const $ = (id) => document.getElementById(id);
 /** How many times the plots have been redrawn, and when last (performance.now()). */
 const redrawn = { count: 0, at: 0 };
 
+/** `v` to `digits` decimals, never "-0.000": a tiny negative rounds to a plain zero. */
+function fixed(v, digits) {
+  const text = v.toFixed(digits);
+  return Number(text) === 0 ? (0).toFixed(digits) : text;
+}
+
 /** Shows a run's state in the readouts whose ids start with `prefix`. */
 function showReadouts(prefix, s) {
-  $(`${prefix}t`).textContent = s.t.toFixed(3);
-  $(`${prefix}x`).textContent = s.x.toFixed(3);
-  $(`${prefix}theta`).textContent = (s.theta * DEG).toFixed(1);
-  $(`${prefix}xdot`).textContent = s.xdot.toFixed(3);
-  $(`${prefix}thetadot`).textContent = (s.thetadot * DEG).toFixed(1);
-  $(`${prefix}f`).textContent = s.f.toFixed(3);
+  $(`${prefix}t`).textContent = fixed(s.t, 3);
+  $(`${prefix}x`).textContent = fixed(s.x, 3);
+  $(`${prefix}theta`).textContent = fixed(s.theta * DEG, 1);
+  $(`${prefix}xdot`).textContent = fixed(s.xdot, 3);
+  $(`${prefix}thetadot`).textContent = fixed(s.thetadot * DEG, 1);
+  $(`${prefix}f`).textContent = fixed(s.f, 3);
 }
 
 function showDivergence(message) {
@@ -64,6 +70,7 @@ function start(wasm) {
       else simulate(candidate);
       markPreset();
     },
+    running: (name) => compare.editedConfig()[name],
   });
 
   // ---- runs ---------------------------------------------------------------------------

@@ -3,6 +3,7 @@
 // box alone for a typed-only one, radios for a short choice, a menu for a longer one. Each
 // has an error line that names the field and its allowed range when the core refuses a value.
 import { fieldTable, labelText, tidy, toDisplay, toSi, displayRangeHint } from './fields.js';
+import { wireNumberBox } from './number-input.js';
 
 // A choice with this many options or fewer is a row of radios; more become a menu.
 const MAX_RADIOS = 3;
@@ -19,11 +20,10 @@ function errorLine(name) {
 }
 
 function numberBox(field, id, labelled) {
-  const box = make('input', { id, type: 'number', step: 'any', inputmode: 'decimal', 'aria-describedby': `${field.name}-error` });
+  // A text box, not type="number": the page must see exactly what was typed ("1,5", "0x10")
+  // to read it under the one number grammar (number-input.js) and say what is wrong.
+  const box = make('input', { id, type: 'text', autocomplete: 'off', spellcheck: 'false', 'aria-describedby': `${field.name}-error` });
   if (labelled) box.setAttribute('aria-labelledby', `${field.name}-label`);
-  // The allowed range, in the unit the box takes (an exclusive bound is left to the core's message).
-  box.min = tidy(toDisplay(field, field.min));
-  box.max = tidy(toDisplay(field, field.max));
   return box;
 }
 
@@ -69,9 +69,10 @@ const $ = (id) => document.getElementById(id);
 
 /**
  * Builds every field's control into `form`. `apply(name, value)` makes the run the controls
- * edit take `value` (SI) for field `name`, throwing the core's Error if it cannot.
+ * edit take `value` (SI) for field `name`, throwing the core's Error if it cannot;
+ * `running(name)` is that run's current value of `name` (SI).
  */
-export function createControls(form, { apply }) {
+export function createControls(form, { apply, running }) {
   const fields = fieldTable();
   for (const field of fields) {
     const group = form.querySelector(`[data-group="${field.group}"]`);
@@ -86,18 +87,26 @@ export function createControls(form, { apply }) {
     }
   }
 
-  /** Tries one field change; on failure its error line says why. True when it ran. */
-  function commit(field, value) {
+  /** Runs one field change: '' when it ran, else the core's message (with the box's unit). */
+  function tryApply(field, value) {
     try {
       apply(field.name, value);
+      return '';
     } catch (error) {
       const message = error instanceof Error ? error.message : String(error);
-      setError(field.name, message + displayRangeHint(field));
-      return false;
+      return message + displayRangeHint(field);
     }
-    setError(field.name, '');
-    return true;
   }
+
+  /** Tries one field change; on failure its error line says why. True when it ran. */
+  function commit(field, value) {
+    const refused = tryApply(field, value);
+    setError(field.name, refused);
+    return !refused;
+  }
+
+  // Each number box's pending typed value, dropped when the controls show another config.
+  const typing = [];
 
   function wire(field) {
     if (field.kind === 'choice') {
@@ -113,12 +122,16 @@ export function createControls(form, { apply }) {
     }
     const slider = field.slider ? $(field.name) : null;
     const typed = slider ? $(`${field.name}-number`) : $(field.name);
-    typed.addEventListener('input', () => {
-      // An empty or half-typed box is NaN, which the core refuses with the field's range.
-      // Leaving a box that holds a refused value keeps the message and the run as it was.
-      const shown = typed.valueAsNumber;
-      if (commit(field, toSi(field, shown)) && slider) slider.value = String(shown);
-    });
+    typing.push(
+      wireNumberBox(typed, field, {
+        running: () => running(field.name),
+        commit: (si) => tryApply(field, si),
+        setError: (message) => setError(field.name, message),
+        committed(shown) {
+          if (slider) slider.value = String(shown);
+        },
+      }),
+    );
     slider?.addEventListener('input', () => {
       const shown = Number(slider.value);
       typed.value = tidy(shown);
@@ -129,8 +142,13 @@ export function createControls(form, { apply }) {
   form.addEventListener('submit', (event) => event.preventDefault());
 
   return {
-    /** Shows `config` in every control (a field it lacks shows its default). */
+    /**
+     * Shows `config` in every control (a field it lacks shows its default). Messages and
+     * half-typed values belonged to what was shown before, so they go.
+     */
     show(config) {
+      for (const t of typing) t.cancel();
+      for (const field of fields) setError(field.name, '');
       for (const field of fields) {
         const value = config[field.name] ?? field.default;
         if (field.kind === 'choice') {

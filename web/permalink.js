@@ -5,7 +5,13 @@
 // URL text only ever reaches the page as textContent. The keys are the field table's
 // names, in its order.
 import { Simulator } from './pkg/cart_pendulum_wasm.js';
-import { fieldTable, fieldNamed } from './fields.js';
+import { fieldTable, fieldNamed, tidy, toDisplay } from './fields.js';
+import { parseNumber, rangeProblem, nameOf } from './number-input.js';
+
+// A link longer than this is refused whole: no state needs more, and its notes would not fit.
+export const MAX_LINK_CHARS = 8192;
+// The note lists this many problems, then says how many more there were.
+const MAX_NOTES = 5;
 
 /** The config fields a link carries, in the order the URL lists them. */
 const linkFields = () => fieldTable().map((f) => f.name);
@@ -50,11 +56,15 @@ function encodeState(config) {
  * line per ignored field, `present` whether the link carried any state at all.
  */
 function decodeState(search) {
-  const params = new URLSearchParams(search);
   const config = {};
   const notes = [];
   const partValues = parts.map(() => ({}));
   let present = false;
+  if (search.length > MAX_LINK_CHARS) {
+    notes.push(`this link is ${search.length} characters long, more than the ${MAX_LINK_CHARS} a link may have, so none of it was used.`);
+    return { config, notes, present, partValues };
+  }
+  const params = new URLSearchParams(search);
 
   const check = (candidate) => {
     const sim = new Simulator(candidate);
@@ -63,15 +73,20 @@ function decodeState(search) {
 
   for (const key of new Set(params.keys())) {
     const values = params.getAll(key);
-    const raw = values[values.length - 1];
     present = true;
     const owner = parts.findIndex((p) => p.owns(key));
     if (fieldNamed(key)) {
-      const field = parseField(key, key, raw);
-      if ('note' in field) notes.push(field.note);
-      else config[key] = field.value;
+      // A repeated key: the first value that passes is used, and the repetition is told.
+      const parsed = values.map((raw) => parseField(key, key, raw));
+      const good = parsed.find((p) => !('note' in p));
+      if (values.length > 1) {
+        const used = good ? `the first valid value, ${shown(String(values[parsed.indexOf(good)]))}, is used` : 'none of them is valid, so the default is used';
+        notes.push(`${key} appears ${values.length} times in this link; ${used}.`);
+      } else if (!good) notes.push(parsed[0].note);
+      if (good) config[key] = good.value;
     } else if (owner >= 0) {
-      partValues[owner][key] = raw;
+      if (values.length > 1) notes.push(`${key} appears ${values.length} times in this link; the first, ${shown(values[0])}, is used.`);
+      partValues[owner][key] = values[0];
     } else {
       notes.push(`unknown field ${shown(key)} ignored.`);
     }
@@ -103,10 +118,16 @@ function decodeState(search) {
  */
 function parseField(label, field, raw) {
   let value = raw;
-  if (fieldNamed(field).kind === 'number') {
-    value = Number(raw);
-    if (raw.trim() === '' || raw.trim() !== raw || !Number.isFinite(value)) {
-      return { note: `${label}: ${shown(raw)} is not a number, so the default is used.` };
+  const f = fieldNamed(field);
+  if (f.kind === 'number') {
+    // The page's number grammar (number-input.js): 0x10 or 1,5 are no numbers here either.
+    value = parseNumber(raw);
+    if (value === null) return { note: `${label}: ${shown(raw)} is not a number (a link writes decimals such as 0.3 or 1e-4), so the default is used.` };
+    const problem = rangeProblem(f, value);
+    if (problem) {
+      // Degrees as the page shows them, beside the link's radians.
+      const converted = (f.display?.scale ?? 1) !== 1 && Number.isFinite(value) ? ` (${tidy(toDisplay(f, value))}${f.display.unit === '°' ? '°' : ` ${f.display.unit}`})` : '';
+      return { note: `${label}: ${shown(raw)}${converted} was ignored: ${nameOf(f)} ${problem}. The default is used.` };
     }
   }
   try {
@@ -177,13 +198,15 @@ function showNotes(notes) {
   const box = $('permalink-note');
   const list = $('permalink-note-list');
   if (!box || !list) return;
-  list.replaceChildren(
-    ...notes.map((note) => {
-      const li = document.createElement('li');
-      li.textContent = note;
-      return li;
-    }),
-  );
+  const item = (text) => {
+    const li = document.createElement('li');
+    li.textContent = text;
+    return li;
+  };
+  const items = notes.slice(0, MAX_NOTES).map(item);
+  const more = notes.length - MAX_NOTES;
+  if (more > 0) items.push(item(`… and ${more} more problem${more === 1 ? '' : 's'} with this link.`));
+  list.replaceChildren(...items);
   box.hidden = notes.length === 0;
 }
 
