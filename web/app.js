@@ -11,6 +11,7 @@ import { mountInstruments } from './instruments/index.js';
 import { initPermalink, registerComparePart } from './permalink.js';
 import { initExport } from './export.js';
 import { fieldTable } from './fields.js';
+import { createAccuracyNote } from './accuracy.js';
 
 const DEG = 180 / Math.PI;
 // Wall-clock time one animation frame may advance; a tab coming back from the
@@ -55,6 +56,7 @@ function start(wasm) {
 
   const plots = createPlots((t) => seek(t));
   const sceneView = createSceneView($('scene'), $('follow-cart'));
+  const accuracy = createAccuracyNote($('accuracy'));
   const instruments = mountInstruments($('instruments'), { seek: (t) => seek(t), plots });
   const compare = createCompare({
     runA: () => runA,
@@ -104,6 +106,7 @@ function start(wasm) {
     $('compare-legend').hidden = !b;
     $('readouts-b').hidden = !b;
     sceneView.setRuns(runA, b);
+    accuracy.update(runA, b);
     instruments.update(runA, b);
     render();
     document.dispatchEvent(new CustomEvent('cartpendulum:run'));

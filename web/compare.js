@@ -21,7 +21,9 @@ function differences(config, base) {
  * (run B changed: redraw).
  */
 export function createCompare(ctx) {
-  const state = { on: false, editing: 'A', overrides: {}, run: null };
+  // `restoreIntegrator`: A's integrator before "Report's Euler vs RK4" put A on the report's
+  // Euler, given back when that comparison ends.
+  const state = { on: false, editing: 'A', overrides: {}, run: null, restoreIntegrator: null };
   const configA = () => ctx.runA().config;
   const configB = () => ({ ...configA(), ...state.overrides });
 
@@ -55,6 +57,10 @@ export function createCompare(ctx) {
   function setOn(on) {
     state.on = on;
     if (!on) state.overrides = {};
+    const restore = state.restoreIntegrator;
+    state.restoreIntegrator = null;
+    // Only if A is still where the comparison put it: a later choice of the user's stays.
+    if (!on && restore && configA().integrator === 'seed-euler') ctx.loadConfig({ ...configA(), integrator: restore });
     compare.rerun();
     ctx.changed();
     // A new run B is a copy of A; the next change the user makes is B's.
@@ -66,6 +72,7 @@ export function createCompare(ctx) {
     state.on = true;
     state.overrides = { ...overrides };
     state.editing = 'A';
+    state.restoreIntegrator = null;
     ctx.loadConfig(config);
     showPanel();
   }
@@ -78,7 +85,11 @@ export function createCompare(ctx) {
     radio.addEventListener('change', () => radio.checked && setEditing(radio.value));
   }
   $('compare-sin-cos').addEventListener('click', () => quick({ ...presetConfig(2), integrator: integrator() }, { waveform: 'cos' }));
-  $('compare-euler-rk4').addEventListener('click', () => quick({ ...configA(), integrator: 'seed-euler' }, { integrator: 'rk4' }));
+  $('compare-euler-rk4').addEventListener('click', () => {
+    const before = integrator();
+    quick({ ...configA(), integrator: 'seed-euler' }, { integrator: 'rk4' });
+    state.restoreIntegrator = before;
+  });
   $('compare-m2').addEventListener('click', () => quick({ ...presetConfig(4), m2: 0.3, integrator: integrator() }, { m2: 1 }));
   // A preset loads into A; the controls then show A, so they edit A.
   $('preset').addEventListener('change', () => state.editing === 'B' && setEditing('A'));

@@ -25,6 +25,7 @@ class Run {
   #rows;
   #forces;
   #energies = null;
+  #balance = null;
   #reversals = null;
 
   constructor(sim, rows) {
@@ -123,6 +124,37 @@ class Run {
     return out;
   }
 
+  /**
+   * The energy balance error (E − W_f + W_d − E₀) over the run, in % of E₀, or of the run's
+   * largest E when it starts with (almost) none: `{ series, max, atTime, byE0 }`, `max` the
+   * signed value of largest size and `atTime` (s) when it is reached. Computed on first use.
+   */
+  energyBalance() {
+    this.#balance ??= this.#balanceOf();
+    return this.#balance;
+  }
+
+  #balanceOf() {
+    const n = this.samples;
+    const [e, wf, wd] = ['E', 'W_f', 'W_d'].map((c) => this.energyColumn(c));
+    let maxE = 0;
+    for (const v of e) maxE = Math.max(maxE, Math.abs(v));
+    const e0 = n > 0 ? e[0] : 0;
+    const byE0 = Math.abs(e0) >= 1e-3 * maxE && e0 !== 0;
+    const scale = byE0 ? Math.abs(e0) : maxE || 1;
+    const series = new Float64Array(n);
+    let max = 0;
+    let atTime = 0;
+    for (let i = 0; i < n; i++) {
+      series[i] = ((e[i] - wf[i] + wd[i] - e0) / scale) * 100;
+      if (Math.abs(series[i]) > Math.abs(max)) {
+        max = series[i];
+        atTime = this.t(i);
+      }
+    }
+    return { series, max, atTime, byE0 };
+  }
+
   /** Times (s) where the cart reverses direction, from the binding, computed on first use. */
   reversals() {
     this.#reversals ??= this.sim.reversals();
@@ -132,6 +164,11 @@ class Run {
   /** Equation (25)'s terms at sample `i`, as the binding's `dynamicsAt` lays them out. */
   dynamicsAt(i) {
     return this.sim.dynamicsAt(i);
+  }
+
+  /** When the run diverged (s), or undefined when it ran to the end. */
+  divergedAt() {
+    return this.sim.divergedAt();
   }
 
   /** The core's note on a diverged run, or undefined. */

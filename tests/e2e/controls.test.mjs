@@ -163,30 +163,31 @@ test('sin and cos forcing give different trajectories (experiments 2 and 3)', as
   }
 });
 
-test('a refused typed value shows the core message next to its control and keeps the last good run', async () => {
+test('a refused typed value shows its message next to its control and keeps the last good run', async () => {
   const page = await open();
   try {
+    // Each message names the field and the bound the typed value breaks, in the box's unit.
     const cases = [
-      ['m1-number', 'm1', '-1', '0 < m1 ≤ 1000 kg'],
-      ['m2-number', 'm2', '', '0 < m2 ≤ 1000 kg'],
-      ['l-number', 'l', '0', '0 < l ≤ 100 m'],
-      ['g-number', 'g', '1000', '0 ≤ g ≤ 100 m/s²'],
-      ['amplitude-number', 'amplitude', '-3', '0 ≤ amplitude ≤ 1000 N'],
-      ['frequency-number', 'frequency', '500', '0 ≤ frequency ≤ 100 Hz'],
-      ['phase-number', 'phase', '720', 'phase'],
-      ['theta0-number', 'theta0', '-1000', 'theta0'],
-      ['x0-number', 'x0', '150', '-100 ≤ x0 ≤ 100 m'],
-      ['dt', 'dt', '0', '0.00001 ≤ dt ≤ 0.1 s'],
-      ['duration', 'duration', '-5', '0 < duration ≤ 600 s'],
+      ['m1-number', 'm1', '-1', 'm₁ (cart mass): must be more than 0 kg'],
+      ['m2-number', 'm2', '', 'm₂ (pendulum mass): enter a number in kg'],
+      ['l-number', 'l', '0', 'l (rod length): must be more than 0 m'],
+      ['g-number', 'g', '1000', 'g (gravity): must be at most 100 m/s²'],
+      ['amplitude-number', 'amplitude', '-3', 'A (force amplitude): must be at least 0 N'],
+      ['frequency-number', 'frequency', '500', 'ν (force frequency): must be at most 100 Hz'],
+      ['phase-number', 'phase', '720', 'φ (force phase): must be at most 360°'],
+      ['theta0-number', 'theta0', '-1000', 'θ₀ (initial angle): must be at least −360°'],
+      ['x0-number', 'x0', '150', 'x₀ (initial position): must be at most 100 m'],
+      ['dt', 'dt', '0', 'Δt (time step): must be at least 0.00001 s'],
+      ['duration', 'duration', '-5', 'T (run length): must be more than 0 s'],
     ];
-    for (const [id, field, typed, range] of cases) {
+    for (const [id, field, typed, expected] of cases) {
       const plots = await digest(page);
       const config = await page.evaluate(() => JSON.stringify(window.cartPendulum.config()));
       await page.locator(`#${id}`).fill(typed);
       const errorBox = page.locator(`#${field}-error`);
       await page.waitForFunction((f) => document.getElementById(`${f}-error`).textContent !== '', field);
       const message = await errorBox.textContent();
-      assert.ok(message.includes(field) && message.includes(range), `${id} = "${typed}": ${message}`);
+      assert.ok(message.startsWith(`${expected}; the run still uses `), `${id} = "${typed}": ${message}`);
       assert.equal(await errorBox.isVisible(), true);
       assert.equal(await errorBox.getAttribute('aria-live'), 'polite');
       assert.equal(await page.locator(`#${id}`).getAttribute('aria-invalid'), 'true');
@@ -194,8 +195,6 @@ test('a refused typed value shows the core message next to its control and keeps
       assert.equal(await digest(page), plots, `${id}: plots unchanged`);
       assert.equal(await page.evaluate(() => JSON.stringify(window.cartPendulum.config())), config);
     }
-    // The degree boxes explain their range in degrees too.
-    assert.match(await page.locator('#theta0-error').textContent(), /360°/);
     // A good value clears the message and runs.
     const plots = await digest(page);
     await page.locator('#m1-number').fill('2');
@@ -223,7 +222,7 @@ test('a diverging run shows the divergence message and a stable choice hides it 
     const banner = page.locator('#divergence');
     await page.waitForFunction(() => !document.getElementById('divergence').hidden);
     const text = await banner.textContent();
-    assert.match(text, /the integrator diverged at t = [0-9.]+ s; lower Δt or choose RK4/);
+    assert.match(text, /the report’s Euler integrator diverged at t = [0-9.]+ s; lower Δt \(now 0\.1 s\) or choose Adaptive Dormand–Prince \(adaptive step\)/);
     assert.equal(await banner.isVisible(), true);
     const rows = await page.evaluate(() => window.cartPendulum.rows().length / 5);
     assert.ok(rows > 1 && rows < 201, `the run stopped early at ${rows} rows`);

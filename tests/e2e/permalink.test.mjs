@@ -111,7 +111,7 @@ test('a bad link opens with defaults for its bad fields and a note naming each',
     assert.equal(await note.getAttribute('role'), 'status');
     const items = await page.locator('#permalink-note-list li').allTextContents();
     const text = items.join('\n');
-    assert.match(text, /^m2: “-1” was ignored: m2 \(.*\) = -1 is out of range: allowed is 0 < m2 ≤ 1000 kg/m);
+    assert.match(text, /^m2: “-1” was ignored: m₂ \(pendulum mass\) must be more than 0 kg\. The default is used\./m);
     assert.match(text, /^dt: “abc” is not a number/m);
     assert.match(text, /^unknown field “bogus” ignored/m);
     assert.match(text, /^integrator: “warp” was ignored/m);

@@ -18,7 +18,7 @@ function referenceColumns(config) {
   let cols = references.get(key);
   if (!cols) {
     const run = runOf(refConfig);
-    cols = { x: run.column('x'), theta: run.column('theta') };
+    cols = { x: run.column('x'), theta: run.column('theta'), divergedAt: run.divergedAt() };
     run.free();
     references.set(key, cols);
     while (references.size > MAX_REFERENCES) references.delete(references.keys().next().value);
@@ -26,10 +26,14 @@ function referenceColumns(config) {
   return cols;
 }
 
-/** Largest |Δx| (m) and |Δθ| (°) from the reference run, or null when this run is it. */
+/**
+ * Largest |Δx| (m) and |Δθ| (°) from the reference run, null when this run is it, or
+ * `{ refDivergedAt }` when the reference itself diverged (no figure to measure against).
+ */
 function deviation(run) {
   if (run.config.integrator === REFERENCE) return null;
   const ref = referenceColumns(run.config);
+  if (ref.divergedAt !== undefined) return { refDivergedAt: ref.divergedAt };
   const n = Math.min(run.samples, ref.x.length);
   let dx = 0;
   let dtheta = 0;
@@ -40,40 +44,25 @@ function deviation(run) {
   return { dx, dtheta };
 }
 
-/** The energy error series (E − W_f + W_d − E₀) / scale in %, its largest value and its scale. */
-function energyError(run) {
-  const n = run.samples;
-  const e = run.energyColumn('E');
-  const wf = run.energyColumn('W_f');
-  const wd = run.energyColumn('W_d');
-  let maxE = 0;
-  for (const v of e) maxE = Math.max(maxE, Math.abs(v));
-  const e0 = n > 0 ? e[0] : 0;
-  // Relative to E₀ when the run starts with energy; from rest (E₀ = 0), to its largest E.
-  const byE0 = Math.abs(e0) >= 1e-3 * maxE && e0 !== 0;
-  const scale = byE0 ? Math.abs(e0) : maxE || 1;
-  const series = new Float64Array(n);
-  let max = 0;
-  for (let i = 0; i < n; i++) {
-    series[i] = ((e[i] - wf[i] + wd[i] - e0) / scale) * 100;
-    if (Math.abs(series[i]) > Math.abs(max)) max = series[i];
-  }
-  return { series, max, byE0 };
-}
+/** The energy error series (E − W_f + W_d − E₀) in %, as run.js measures it. */
+const energyError = (run) => run.energyBalance();
 
 function showStats(driftBox, deviationBox, run, error, dev, label) {
   const end = error.series[run.samples - 1] ?? 0;
   driftBox.textContent =
     `${label}: energy error at the end ${signed(end)} % (largest ${signed(error.max)} %) ` +
     `of ${error.byE0 ? 'E₀' : 'the run’s largest E'}, under ${run.config.integrator}.`;
-  deviationBox.textContent = dev
+  const refDiverged = dev && 'refDivergedAt' in dev;
+  deviationBox.textContent = refDiverged
+    ? `${label}: the RK4 reference run of this set-up diverged at t = ${Math.round(dev.refDivergedAt * 1e6) / 1e6} s, so there is no deviation from it to give.`
+    : dev
     ? `${label}: largest deviation from an RK4 run of the same set-up: |Δx| = ${fmt(dev.dx)} m, |Δθ| = ${fmt(dev.dtheta)}°.`
     : `${label}: ${REFERENCE.toUpperCase()} is the reference, so its deviation is 0 by definition.`;
   for (const box of [driftBox, deviationBox]) {
     box.dataset.end = String(end);
     box.dataset.max = String(error.max);
-    box.dataset.dx = dev ? String(dev.dx) : '0';
-    box.dataset.dtheta = dev ? String(dev.dtheta) : '0';
+    box.dataset.dx = refDiverged ? '' : dev ? String(dev.dx) : '0';
+    box.dataset.dtheta = refDiverged ? '' : dev ? String(dev.dtheta) : '0';
   }
 }
 

@@ -21,7 +21,7 @@
 //! sim.forces();                  // Float64Array: f(t) (N) at each sample of the last run
 //! sim.sampleCount();             // rows in the last run
 //! sim.divergedAt();              // number (s) or undefined
-//! sim.divergenceMessage();       // "the integrator diverged at t = … s; lower Δt or choose RK4" or undefined
+//! sim.divergenceMessage();       // "the RK4 integrator diverged at t = … s; lower Δt (now …) or choose …" or undefined
 //! sim.config();                  // the full resolved config, same shape as the input
 //! sim.scene();                   // Scene framed to the whole last run
 //! sim.drawFrame(ctx, i, cssWidth, cssHeight, devicePixelRatio); // draws sample i of the last run (its spring too)

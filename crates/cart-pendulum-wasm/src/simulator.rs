@@ -111,7 +111,8 @@ impl Simulator {
     /// The message the page shows for a diverged run, or `undefined`.
     #[wasm_bindgen(js_name = divergenceMessage)]
     pub fn divergence_message(&self) -> Option<String> {
-        self.diverged_at.map(crate::text::divergence_message)
+        self.diverged_at
+            .map(|t| crate::text::divergence_message(&self.config, t))
     }
 
     /// The full resolved config as a plain object (the same fields the constructor takes).

@@ -422,10 +422,44 @@ fn a_diverging_run_returns_the_good_rows_and_tells_when_and_what_to_do() {
     assert!(rows.iter().all(|v| v.is_finite()));
     let message = sim.divergence_message().unwrap();
     assert!(
-        message.starts_with("the integrator diverged at t = "),
+        message.starts_with("the report’s Euler integrator diverged at t = "),
         "{message}"
     );
-    assert!(message.ends_with(" s; lower Δt or choose RK4"), "{message}");
+    assert!(
+        message.ends_with(
+            " s; lower Δt (now 0.1 s) or choose Adaptive Dormand–Prince (adaptive step)"
+        ),
+        "{message}"
+    );
+}
+
+#[wasm_bindgen_test]
+fn a_stiff_set_up_under_rk4_is_told_to_try_the_adaptive_step_not_rk4() {
+    let input = js_sys::Object::new();
+    for (k, v) in [("m1", 0.001), ("m2", 1000.0)] {
+        js_sys::Reflect::set(&input, &k.into(), &v.into()).unwrap();
+    }
+    let (sim, _) = run(input.clone().into(), JsValue::UNDEFINED);
+    let message = sim.divergence_message().expect("RK4 diverges");
+    assert!(
+        message.starts_with("the RK4 integrator diverged at t = "),
+        "{message}"
+    );
+    assert!(!message.contains("choose RK4"), "{message}");
+    assert!(
+        message
+            .contains("lower Δt (now 0.001 s) or choose Adaptive Dormand–Prince (adaptive step)"),
+        "{message}"
+    );
+    assert!(
+        message.ends_with(
+            "; this set-up is stiff: m₂/m₁ = 1000000, so try a lighter bob or a heavier cart"
+        ),
+        "{message}"
+    );
+    js_sys::Reflect::set(&input, &"integrator".into(), &"dopri5".into()).unwrap();
+    let (sim, _) = run(input.into(), JsValue::UNDEFINED);
+    assert_eq!(sim.divergence_message(), None, "Dormand–Prince runs it");
 }
 
 fn canvas(css_w: u32, css_h: u32, ratio: f64) -> CanvasRenderingContext2d {
