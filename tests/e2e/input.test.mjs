@@ -3,6 +3,7 @@
 // field and a run, bounded link notes, and readouts without "-0.000".
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
 import { sharedBrowser, openReadyPage } from './support/browser.mjs';
 
 const browser = sharedBrowser();
@@ -109,6 +110,27 @@ test('messages describe the typed text in the box’s unit; 1,5 and 0x10 are ref
       assert.ok(height <= 2 * line + 1, `${name}'s message is ${height} px high, lines of ${line} px`);
     }
     assert.deepEqual(page.consoleErrors, []);
+  } finally {
+    await page.close();
+  }
+});
+
+test('a box reads the shared number-grammar cases as the CLI does', async () => {
+  // tests/reference/number-grammar.txt is also the CLI's test (crates/cart-pendulum-cli/src/number.rs).
+  const cases = readFileSync(new URL('../reference/number-grammar.txt', import.meta.url), 'utf8')
+    .split('\n')
+    .filter((line) => line && !line.startsWith('#'))
+    .map((line) => [line.slice(0, line.indexOf(' ')), line.slice(line.indexOf(' ') + 1)]);
+  assert.ok(cases.length > 20);
+  const page = await openReadyPage(browser());
+  try {
+    for (const [verdict, text] of cases) {
+      await enter(page, 'm1-number', text);
+      const message = await errorText(page, 'm1');
+      const notANumber = /enter a number|write decimals/.test(message);
+      assert.equal(notANumber, verdict === 'refuse', `"${text}": ${message}`);
+      await page.locator('#m1-number').press('Escape');
+    }
   } finally {
     await page.close();
   }

@@ -1,6 +1,8 @@
 //! `cart-pendulum`: the command line. Each subcommand is a module (`simulate.rs`, …) that
 //! takes the shared set-up flags of `setup.rs` (a preset, then one flag per field-table row).
 
+mod accuracy;
+mod number;
 mod setup;
 mod simulate;
 

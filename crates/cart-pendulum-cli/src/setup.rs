@@ -82,9 +82,9 @@ impl clap::Args for FieldFlags {
                     })
                     .allow_negative_numbers(true)
                     .value_parser(move |text: &str| {
-                        text.trim()
-                            .parse::<f64>()
-                            .map_err(|_| format!("{text:?} is not a number: allowed is {range}"))
+                        // The page's grammar: 0x10, 1,5, inf and NaN are no numbers here either.
+                        crate::number::parse_number(text)
+                            .ok_or_else(|| format!("{text:?} is not a number: allowed is {range}"))
                     })
                 }
                 FieldKind::Choice(c) => {

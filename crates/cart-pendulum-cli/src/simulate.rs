@@ -1,5 +1,6 @@
 //! `cart-pendulum simulate`: one run, CSV rows `t,x,theta,xdot,thetadot` on stdout.
 
+use crate::accuracy::{accuracy_warning, BalanceTracker};
 use crate::setup::{self, SetupArgs};
 use crate::USAGE_ERROR;
 use cart_pendulum::{Config, MAX_SAMPLES};
@@ -31,6 +32,7 @@ fn parse_every(text: &str) -> Result<u64, String> {
 }
 
 /// Runs the simulation and writes its CSV; exit status 2 for a bad set-up, 1 for divergence.
+/// A finished run whose energy balance drifts past 5 % gets a warning on stderr and exit 0.
 pub fn run(args: &SimulateArgs) -> ExitCode {
     let run = args
         .setup
@@ -54,8 +56,20 @@ pub fn run(args: &SimulateArgs) -> ExitCode {
         return ExitCode::from(USAGE_ERROR);
     }
     let comment = args.print_config.then(|| setup::command_line(&config));
-    match write_csv(trajectory, config.steps(), args.every, comment.as_deref()) {
-        Ok(None) => ExitCode::SUCCESS,
+    let mut balance = BalanceTracker::new(&config);
+    match write_csv(
+        trajectory,
+        config.steps(),
+        args.every,
+        comment.as_deref(),
+        &mut balance,
+    ) {
+        Ok(None) => {
+            if let Some(warning) = accuracy_warning(&config, &balance) {
+                eprintln!("warning: {warning}");
+            }
+            ExitCode::SUCCESS
+        }
         Ok(Some(t)) => {
             eprintln!(
                 "error: {} (rows up to the last good sample were written)",
@@ -98,12 +112,14 @@ pub fn divergence_message(config: &Config, t_s: f64) -> String {
     text
 }
 
-/// Writes the header and every `every`-th row plus the last; returns the divergence time.
+/// Writes the header and every `every`-th row plus the last, booking every sample in
+/// `balance`; returns the divergence time.
 fn write_csv(
     mut trajectory: cart_pendulum::Trajectory,
     steps: usize,
     every: u64,
     comment: Option<&str>,
+    balance: &mut BalanceTracker,
 ) -> io::Result<Option<f64>> {
     let mut out = BufWriter::new(io::stdout().lock());
     if let Some(comment) = comment {
@@ -114,6 +130,7 @@ fn write_csv(
     let mut last_written = None;
     let mut last_seen = None;
     for (i, sample) in (&mut trajectory).enumerate() {
+        balance.push(&sample);
         if i % every == 0 || i == steps {
             write_row(&mut out, sample.to_row())?;
             last_written = Some(i);

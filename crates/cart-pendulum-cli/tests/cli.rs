@@ -92,7 +92,10 @@ fn assert_usage_error(args: &[&str], must_mention: &[&str]) {
 fn bad_values_give_one_line_naming_the_flag_and_range_with_exit_status_2() {
     assert_usage_error(&["simulate", "--m2", "-1"], &["--m2", "0 < m2 ≤ 1000 kg"]);
     assert_usage_error(&["simulate", "--dt", "0"], &["--dt", "dt ≤ 0.1 s"]);
-    assert_usage_error(&["simulate", "--l", "nan"], &["--l", "rod length"]);
+    assert_usage_error(
+        &["simulate", "--l", "nan"],
+        &["--l", "is not a number", "0 < l ≤ 100 m"],
+    );
     assert_usage_error(&["simulate", "--b-cart", "-2"], &["--b-cart", "N·s/m"]);
     assert_usage_error(&["simulate", "--duration", "1e9"], &["--duration"]);
     assert_usage_error(
@@ -296,4 +299,43 @@ fn the_wall_spring_flag_reaches_the_run() {
     assert_eq!(printed, expected);
     // Released at x0 = 0.1 m, the spring pulls the cart through its rest point x = 0.
     assert!(printed.iter().any(|row| row[1] < 0.0));
+}
+
+#[test]
+fn the_reports_euler_at_a_coarse_step_finishes_with_an_accuracy_warning_and_exit_0() {
+    let out = cli(&[
+        "simulate",
+        "--preset",
+        "2",
+        "--integrator",
+        "seed-euler",
+        "--dt",
+        "0.1",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "the run finished");
+    assert_eq!(rows(&out.stdout).len(), 201);
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    // The sentence the page shows beside its scene for the same set-up (e2e accuracy.test.mjs).
+    assert_eq!(
+        stderr,
+        "warning: the report’s Euler has added 103.5 % energy by t = 19.9 s that no force or damping accounts for: integrator error, not physics (the report’s lesson); RK4 at the same Δt adds 0.7 %\n"
+    );
+    let accurate = cli(&["simulate", "--preset", "2"]);
+    assert_eq!(accurate.status.code(), Some(0));
+    assert!(
+        accurate.stderr.is_empty(),
+        "RK4 at 1 ms keeps the balance: no warning"
+    );
+}
+
+#[test]
+fn numbers_follow_the_pages_grammar_hex_and_decimal_commas_are_refused() {
+    for text in ["0x10", "1,5", "inf", "NaN"] {
+        assert_usage_error(
+            &["simulate", "--m1", text],
+            &["--m1", "is not a number", "0 < m1 ≤ 1000 kg"],
+        );
+    }
+    let out = cli(&["simulate", "--m1", "1.5e0", "--duration", "0.01"]);
+    assert!(out.status.success());
 }
