@@ -22,7 +22,13 @@ async function digest(page) {
 }
 
 async function waitForNewPlots(page, previous) {
-  await page.waitForFunction(`${DIGEST} !== ${JSON.stringify(previous)}`);
+  // A function, not DIGEST's string: a typed value runs after a pause, so this polls, and
+  // the page's CSP forbids polling a string (eval). The body is DIGEST's.
+  await page.waitForFunction((prev) => {
+    const d = window.cartPendulum.plotData();
+    const h = (a) => a.reduce((s, v, i) => s + v * ((i % 97) + 1), 0);
+    return JSON.stringify([d.t.length, h(d.x), h(d.theta), h(d.f)]) !== prev;
+  }, previous);
 }
 
 async function selectPreset(page, number) {
