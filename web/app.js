@@ -9,7 +9,9 @@ import { createSceneView } from './scene-view.js';
 import { wireDrag } from './drag.js';
 import { mountInstruments } from './instruments/index.js';
 import { initPermalink, registerComparePart } from './permalink.js';
+import { registerViewPart } from './view-link.js';
 import { initExport } from './export.js';
+import { pngFigures } from './plots-png.js';
 import { fieldTable } from './fields.js';
 import { createAccuracyNote } from './accuracy.js';
 
@@ -21,6 +23,9 @@ const MAX_FRAME_S = 0.1;
 const STEP_FRAME_S = 1 / 60;
 
 const $ = (id) => document.getElementById(id);
+
+/** Tells the link that the view (speed, Follow, playback time) changed. */
+const viewChanged = () => document.dispatchEvent(new CustomEvent('cartpendulum:view'));
 
 /** How many times the plots have been redrawn, and when last (performance.now()). */
 const redrawn = { count: 0, at: 0 };
@@ -151,6 +156,7 @@ function start(wasm) {
 
   function setPlaying(playing) {
     playback.playing = playing;
+    if (!playing) viewChanged();
     $('play').textContent = playing ? 'Pause' : 'Play';
     $('play').setAttribute('aria-pressed', String(playing));
     if (playing) {
@@ -187,6 +193,7 @@ function start(wasm) {
   function seek(t) {
     playback.time = Math.min(Math.max(0, t), runA.lastTime);
     render();
+    viewChanged();
   }
 
   function wirePlayback() {
@@ -198,9 +205,13 @@ function start(wasm) {
     $('step').addEventListener('click', step);
     $('speed').addEventListener('change', () => {
       playback.speed = Number($('speed').value);
+      viewChanged();
     });
     $('scrubber').addEventListener('input', () => seek(Number($('scrubber').value)));
-    $('follow-cart').addEventListener('change', () => render());
+    $('follow-cart').addEventListener('change', () => {
+      render();
+      viewChanged();
+    });
     document.addEventListener('keydown', (event) => {
       if (event.code !== 'Space' && event.key !== ' ') return;
       const el = event.target;
@@ -273,6 +284,8 @@ function start(wasm) {
             a: Array.from(u.data[1] ?? []),
           })),
         instrumentPlots: withFlush(() => instruments.plots()),
+        /** What "Plots as PNG" holds: each plot's caption and legend labels, in order. */
+        pngFigures: withFlush(() => pngFigures().map((f) => ({ title: f.title, legend: f.legend.map((e) => e.label), width: f.canvas.width, height: f.canvas.height }))),
         /** CSS pixels of run A's bob and hinge as drawn now: `{ bob: [px, py], pivot: [px, py] }`. */
         figurePixels: () => sceneView.figurePixels(runA),
       }),
@@ -300,6 +313,22 @@ function start(wasm) {
   });
   // A link's state wins; without one, the report's experiment 2 under RK4 (the page's default).
   registerComparePart(compare);
+  registerViewPart({
+    speeds: [...$('speed').options].map((o) => o.value),
+    speed: () => $('speed').value,
+    setSpeed(text) {
+      $('speed').value = text;
+      playback.speed = Number(text);
+    },
+    follow: () => $('follow-cart').checked,
+    setFollow(on) {
+      $('follow-cart').checked = on;
+      render();
+    },
+    time: () => playback.time,
+    seek: (t) => seek(t),
+    lastTime: () => runA.lastTime,
+  });
   const link = initPermalink({ apply: applyConfig, runA: () => runA });
   if (!link.restored) applyPreset(2);
   // The first scene is drawn; `cargo xtask bench` reads this against navigation start.
@@ -309,6 +338,7 @@ function start(wasm) {
     link.changed();
     exporter.refresh();
   });
+  document.addEventListener('cartpendulum:view', () => link.changed());
   new ResizeObserver(() => sceneView.drawAt(runA.stateAt(playback.time).t)).observe($('scene'));
   exposeTestHook();
   document.body.dataset.ready = 'true';

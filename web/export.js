@@ -4,6 +4,7 @@
 import { runOf } from './run.js';
 import { drawRun } from './scene-view.js';
 import { configComment } from './fields.js';
+import { plotsCanvas } from './plots-png.js';
 
 /** The CSV header: SI units, radians; f in N, E in J. */
 const CSV_HEADER = 't,x,theta,xdot,thetadot,f,E';
@@ -57,43 +58,6 @@ function gifFrameIndices(sampleCount, dt) {
 }
 
 // ---- plots as PNG -------------------------------------------------------------------
-
-/** Every plot on the page with a canvas (uPlot draws axes and labels on it) and a caption. */
-function plotFigures() {
-  return [...document.querySelectorAll('figure.plot')]
-    .map((figure) => ({
-      canvas: figure.querySelector('canvas'),
-      title: figure.querySelector('figcaption')?.textContent.trim() ?? '',
-    }))
-    .filter((p) => p.canvas && p.canvas.width > 0 && p.canvas.height > 0 && p.canvas.offsetParent !== null);
-}
-
-/** One PNG of all visible plots stacked, each under its caption, on white. */
-function plotsCanvas() {
-  const figures = plotFigures();
-  const ratio = window.devicePixelRatio || 1;
-  const band = Math.round(30 * ratio);
-  const pad = Math.round(10 * ratio);
-  const width = Math.max(1, ...figures.map((f) => f.canvas.width)) + 2 * pad;
-  const height = figures.reduce((h, f) => h + band + f.canvas.height + pad, pad);
-  const out = document.createElement('canvas');
-  out.width = width;
-  out.height = height;
-  const ctx = out.getContext('2d');
-  ctx.fillStyle = '#ffffff';
-  ctx.fillRect(0, 0, width, height);
-  ctx.fillStyle = '#1f2d3d';
-  ctx.font = `bold ${Math.round(16 * ratio)}px system-ui, sans-serif`;
-  ctx.textBaseline = 'middle';
-  let y = pad;
-  for (const f of figures) {
-    ctx.fillText(f.title, pad, y + band / 2);
-    y += band;
-    ctx.drawImage(f.canvas, pad, y);
-    y += f.canvas.height + pad;
-  }
-  return out;
-}
 
 function exportPng(status) {
   const canvas = plotsCanvas();

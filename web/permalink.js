@@ -22,7 +22,7 @@ const linkFields = () => fieldTable().map((f) => f.name);
 const parts = [];
 
 /** Adds another module's state to the link (see `parts` above). */
-function registerPermalinkPart(part) {
+export function registerPermalinkPart(part) {
   parts.push(part);
 }
 
