@@ -26,7 +26,8 @@ const timeText = (t_s) => String(Math.round(t_s * 1e6) / 1e6);
  * error of an RK4 run of the same set-up, or undefined when that one diverges too.
  */
 export function accuracyWarning(run, rk4Percent) {
-  if (run.divergedAt() !== undefined || run.samples < 2) return '';
+  // A preview's first seconds are not the run; the whole run is judged when it is there.
+  if (run.partial || run.divergedAt() !== undefined || run.samples < 2) return '';
   const { max, atTime } = run.energyBalance();
   if (!(Math.abs(max) > ACCURACY_LIMIT_PERCENT)) return '';
   const integrator = run.config.integrator;

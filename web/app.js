@@ -1,7 +1,8 @@
 // The page: controls → config → a run (Rust/wasm) → plots, scene, readouts and instruments.
 import { wasmReady } from './boot.js';
 import { presets } from './pkg/cart_pendulum_wasm.js';
-import { runOf } from './run.js';
+import { startRun } from './long-run.js';
+import { shownSamples, firstOf } from './run.js';
 import { createPlots } from './plots.js';
 import { createControls } from './controls.js';
 import { createCompare } from './compare.js';
@@ -26,6 +27,9 @@ const $ = (id) => document.getElementById(id);
 
 /** Tells the link that the view (speed, Follow, playback time) changed. */
 const viewChanged = () => document.dispatchEvent(new CustomEvent('cartpendulum:view'));
+
+/** Run A as each redraw showed it (samples, partial?), for the long-run tests. */
+const runLog = [];
 
 /** How many times the plots have been redrawn, and when last (performance.now()). */
 const redrawn = { count: 0, at: 0 };
@@ -55,6 +59,20 @@ function showDivergence(message) {
 /** Builds the page once the wasm is ready. */
 function start(wasm) {
   const presetList = presets();
+  // The long run in flight for A (long-run.js), and how far A's and B's have come (0–1).
+  let jobA = null;
+  const inFlight = { A: null, B: null };
+  /** Shows the progress of the long runs in flight; `fraction` null when `which` is done. */
+  function computing(which, fraction) {
+    inFlight[which] = fraction;
+    const parts = Object.values(inFlight).filter((f) => f !== null);
+    const bar = $('run-progress');
+    bar.hidden = parts.length === 0;
+    if (parts.length > 0) bar.value = Math.min(...parts);
+    $('run-progress-label').textContent = parts.length ? `Computing the whole run: ${Math.round(100 * Math.min(...parts))} %` : '';
+    // A preview is not the run: exports wait for the whole of it.
+    for (const id of ['export-csv', 'export-csv-b', 'export-png', 'export-gif']) $(id).disabled = parts.length > 0;
+  }
   const playback = { time: 0, playing: false, speed: 1, lastFrame: 0 };
   let runA = null;
   let plotData = null;
@@ -65,6 +83,7 @@ function start(wasm) {
   const instruments = mountInstruments($('instruments'), { seek: (t) => seek(t), plots });
   const compare = createCompare({
     runA: () => runA,
+    computing: (fraction) => computing('B', fraction),
     presets: presetList,
     loadConfig: (config) => applyConfig(config),
     showConfig: (config) => controls.show(config),
@@ -84,10 +103,30 @@ function start(wasm) {
 
   /** Runs `candidate` as run A (B re-runs beside it). Throws the core's Error, keeping A. */
   function simulate(candidate) {
-    const run = runOf(candidate);
+    const started = startRun(candidate, {
+      done(run) {
+        jobA = null;
+        computing('A', null);
+        // The whole run of the same config: run B, computed from that config, stays.
+        install(run);
+      },
+      progress: (fraction) => computing('A', fraction),
+    });
+    jobA?.cancel();
+    jobA = started.job ?? null;
+    computing('A', jobA ? 0 : null);
     runA?.free();
-    runA = run;
+    runA = started.run;
     compare.rerun();
+    install(runA);
+  }
+
+  /** Shows run A (new, or the whole run after its first seconds) everywhere. */
+  function install(run) {
+    if (run !== runA) {
+      runA?.free();
+      runA = run;
+    }
     showDivergence(runA.divergenceMessage());
     const end = runA.lastTime;
     $('scrubber').max = String(end);
@@ -99,8 +138,12 @@ function start(wasm) {
   /** A or B changed: the plots, the scene's framing, the instruments, link and export follow. */
   function runsChanged() {
     const b = compare.runB();
-    plots.setRunB(b && { t: b.column('t'), x: b.column('x'), theta: b.column('theta', DEG), f: b.column('f') });
-    plotData = { t: runA.column('t'), x: runA.column('x'), theta: runA.column('theta', DEG), f: runA.column('f') };
+    // While one of the two is a preview (long-run.js), both plot the preview's span.
+    const nA = shownSamples(runA, b);
+    const nB = b && shownSamples(b, runA);
+    const columns = (run, n) => ({ t: firstOf(run.column('t'), n), x: firstOf(run.column('x'), n), theta: firstOf(run.column('theta', DEG), n), f: firstOf(run.column('f'), n) });
+    plots.setRunB(b && columns(b, nB));
+    plotData = columns(runA, nA);
     plots.setData(plotData.t, plotData.x, plotData.theta, plotData.f);
     // uPlot paints in a microtask that setData queues; this one runs after it, so it sees the
     // plots really redrawn. `cargo xtask bench` reads it through the test hook.
@@ -108,6 +151,8 @@ function start(wasm) {
       redrawn.count++;
       redrawn.at = performance.now();
     });
+    runLog.push({ samples: runA.samples, partial: runA.partial, m1: runA.config.m1, duration: runA.config.duration });
+    if (runLog.length > 50) runLog.shift();
     $('compare-legend').hidden = !b;
     $('readouts-b').hidden = !b;
     sceneView.setRuns(runA, b);
@@ -266,6 +311,7 @@ function start(wasm) {
       axisLabels: () => plots.axisLabels(),
       fields: () => structuredClone(fieldTable()),
       redrawn: () => ({ ...redrawn }),
+      runLog: () => runLog.map((r) => ({ ...r })),
       plotData: () => ({ t: Array.from(plotData.t), x: Array.from(plotData.x), theta: Array.from(plotData.theta), f: Array.from(plotData.f) }),
       teaching: Object.freeze({
         compare: () => compare.snapshot(),

@@ -1,6 +1,7 @@
 // Compare mode: a second run B beside the page's run A. B is A's config plus the fields
 // changed while the controls edit B ("overrides"), so B follows every other change to A.
 import { runOf } from './run.js';
+import { startRun } from './long-run.js';
 import { fieldTable, describeValue } from './fields.js';
 
 const $ = (id) => document.getElementById(id);
@@ -27,9 +28,33 @@ export function createCompare(ctx) {
   const configA = () => ctx.runA().config;
   const configB = () => ({ ...configA(), ...state.overrides });
 
+  // B's long run in flight (long-run.js): its first seconds show while the rest is stepped.
+  let job = null;
+
   function setRun(run) {
+    job?.cancel();
+    job = null;
+    ctx.computing?.(null);
     state.run?.free();
     state.run = run;
+  }
+
+  /** Makes a run of `config` run B: at once, or its first seconds and the rest later. */
+  function startB(config) {
+    const started = startRun(config, {
+      done(run) {
+        job = null;
+        ctx.computing?.(null);
+        state.run?.free();
+        state.run = run;
+        ctx.changed();
+      },
+      progress: (fraction) => ctx.computing?.(fraction),
+    });
+    setRun(started.run);
+    job = started.job ?? null;
+    if (job) ctx.computing?.(0);
+    return started.run;
   }
 
   function showPanel() {
@@ -110,7 +135,7 @@ export function createCompare(ctx) {
         return;
       }
       try {
-        setRun(runOf(configB()));
+        startB(configB());
       } catch (error) {
         setRun(null);
         $('compare-error').textContent = `Run B cannot run: ${error?.message ?? error}`;
@@ -118,9 +143,9 @@ export function createCompare(ctx) {
     },
     /** Makes `candidate` run B (throws the core's Error, keeping B as it was). */
     setB(candidate) {
-      const run = runOf(candidate);
+      // startRun throws before anything changes, so a refused B keeps B as it was.
+      const run = startB(candidate);
       state.overrides = differences(run.config, configA());
-      setRun(run);
       $('compare-error').textContent = '';
       showPanel();
       ctx.changed();

@@ -21,7 +21,40 @@ export function runOf(config) {
   }
 }
 
+/** The finished run of a Simulator stepped to its end (see long-run.js). */
+export function runFrom(sim) {
+  return new Run(sim, sim.rows());
+}
+
+/**
+ * The first `seconds` of a run of `config`, shown while the whole run is computed: its rows
+ * stop early, but `config` is the whole run's, so links, controls and run B read the run the
+ * user asked for. `partial` is true.
+ */
+export function previewOf(config, seconds) {
+  const run = runOf({ ...config, duration: seconds });
+  run.config = { ...run.config, duration: config.duration };
+  run.partial = true;
+  return run;
+}
+
+/**
+ * How many samples of `run` to plot beside `other`: all of them, unless `other` is a preview
+ * still being computed and `run` is not, then only up to the preview's end, so the plots
+ * share one time span (and joining a preview's grid with a whole run's never happens).
+ */
+export function shownSamples(run, other) {
+  if (!other || !other.partial || run.partial) return run.samples;
+  return Math.min(run.samples, run.indexAt(other.lastTime) + 1);
+}
+
+/** The first `n` values of `column` (a view, not a copy). */
+export const firstOf = (column, n) => (column.length > n ? column.subarray(0, n) : column);
+
 class Run {
+  /** True for the first seconds of a run still being computed (`previewOf`). */
+  partial = false;
+
   #rows;
   #forces;
   #energies = null;

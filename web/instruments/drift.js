@@ -32,7 +32,8 @@ function referenceColumns(config) {
  */
 function deviation(run) {
   if (run.config.integrator === REFERENCE) return null;
-  const ref = referenceColumns(run.config);
+  // A preview (long-run.js) is measured against as many seconds of RK4, not the whole run.
+  const ref = referenceColumns(run.partial ? { ...run.config, duration: run.lastTime } : run.config);
   if (ref.divergedAt !== undefined) return { refDivergedAt: ref.divergedAt };
   const n = Math.min(run.samples, ref.x.length);
   let dx = 0;

@@ -1,6 +1,7 @@
 // What the instruments share: their number format and the pieces of their uPlot plots.
 import uPlot from '../vendor/uPlot.esm.js';
 import { thinForWidth } from '../plots.js';
+import { shownSamples, firstOf } from '../run.js';
 
 const AXIS_FONT = '14px system-ui, sans-serif';
 const LABEL_FONT = 'bold 14px system-ui, sans-serif';
@@ -119,6 +120,11 @@ export function timePlot(box, series, yLabel, ariaLabel, onSeek) {
   return { plot, moveHead };
 }
 
+/** `run` seen as its first `n` samples, as a finished run (overTime's time column and grid test). */
+function viewOf(run, n) {
+  return { samples: n, lastTime: run.t(n - 1), column: (name) => firstOf(run.column(name), n), partial: false };
+}
+
 /**
  * `[t, ...A columns, ...B columns]` on one time axis, thinned to `width`: shared when the
  * grids match, joined by uPlot otherwise. Without B, A's first column stands in for B's.
@@ -126,6 +132,14 @@ export function timePlot(box, series, yLabel, ariaLabel, onSeek) {
 export function overTime(a, aCols, b, bCols, width) {
   const tA = a.column('t');
   if (!b) return thinForWidth([tA, ...aCols, ...bCols.map(() => aCols[0])], width);
+  // While one run is a preview still being computed, both show its span (run.js).
+  const nA = shownSamples(a, b);
+  const nB = shownSamples(b, a);
+  if (nA < a.samples || nB < b.samples) {
+    const cutA = (c) => firstOf(c, nA);
+    const cutB = (c) => firstOf(c, nB);
+    return overTime(viewOf(a, nA), aCols.map(cutA), viewOf(b, nB), bCols.map(cutB), width);
+  }
   const same = b.samples === a.samples && b.lastTime === a.lastTime;
   if (same) return thinForWidth([tA, ...aCols, ...bCols], width);
   return thinForWidth(uPlot.join([[tA, ...aCols], [b.column('t'), ...bCols]]), width);

@@ -3,7 +3,7 @@
 use crate::input::{config_error, field_error, number, parse_config};
 use crate::output::config_to_js;
 use crate::scene::Scene;
-use cart_pendulum::{limits, Config};
+use cart_pendulum::{limits, Config, Trajectory};
 use js_sys::Float64Array;
 use wasm_bindgen::prelude::*;
 use web_sys::CanvasRenderingContext2d;
@@ -23,6 +23,8 @@ pub struct Simulator {
     /// that never ask (the benchmark, a CSV of rows only) never pay the 20 001 `sin` calls.
     forces: core::cell::OnceCell<Vec<f64>>,
     diverged_at: Option<f64>,
+    /// The stepping state of a run begun by `runStart` and not yet complete.
+    pending: Option<Trajectory>,
     /// Framing of the last run, cached because every animation frame needs it.
     scene: Scene,
 }
@@ -42,6 +44,7 @@ impl Simulator {
             rows: Vec::new(),
             forces: core::cell::OnceCell::new(),
             diverged_at: None,
+            pending: None,
             scene: Scene::new(config.params.l, x0, x0, 0.0),
         })
     }
@@ -78,12 +81,61 @@ impl Simulator {
             }
         };
         rows.truncate(count * ROW);
+        self.pending = None;
         self.forces = core::cell::OnceCell::new();
         self.rows = rows;
         self.diverged_at = trajectory.diverged_at();
         self.config = config;
         self.scene = self.frame_run();
         Ok(self.rows())
+    }
+
+    /// Begins a run of the config's duration in pieces, for a page that must stay responsive
+    /// through a long run: validates, reserves every row, and keeps the stepping state for
+    /// [`Simulator::run_more`]. The rows come out bit for bit as [`Simulator::run`]'s. Throws
+    /// (keeping the previous run) as `run` does.
+    #[wasm_bindgen(js_name = runStart)]
+    pub fn run_start(&mut self) -> Result<(), JsValue> {
+        let config = self.config;
+        let trajectory = config.trajectory().map_err(config_error)?;
+        let len = (config.steps() + 1) * ROW;
+        let mut rows = core::mem::take(&mut self.rows);
+        rows.clear();
+        if rows.try_reserve_exact(len).is_err() {
+            self.rows = rows;
+            return Err(field_error(
+                "duration",
+                "not enough memory for this run: shorten duration or raise dt",
+            ));
+        }
+        self.rows = rows;
+        self.forces = core::cell::OnceCell::new();
+        self.diverged_at = None;
+        self.pending = Some(trajectory);
+        Ok(())
+    }
+
+    /// Steps up to `max_samples` more samples of the run begun by [`Simulator::run_start`].
+    /// Returns true once the run is complete (or diverged, or none was begun); until then
+    /// `sampleCount` counts the samples so far.
+    #[wasm_bindgen(js_name = runMore)]
+    pub fn run_more(&mut self, max_samples: usize) -> bool {
+        let Some(trajectory) = self.pending.as_mut() else {
+            return true;
+        };
+        let mut taken = 0;
+        for sample in trajectory.by_ref().take(max_samples) {
+            self.rows.extend_from_slice(&sample.to_row());
+            taken += 1;
+        }
+        if taken == max_samples {
+            // Maybe more to come (a zero-sample call never completes a run).
+            return false;
+        }
+        self.diverged_at = trajectory.diverged_at();
+        self.pending = None;
+        self.scene = self.frame_run();
+        true
     }
 
     /// A copy of the last run's rows (empty before the first run).

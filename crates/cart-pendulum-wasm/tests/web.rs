@@ -434,6 +434,24 @@ fn a_diverging_run_returns_the_good_rows_and_tells_when_and_what_to_do() {
 }
 
 #[wasm_bindgen_test]
+fn a_run_in_pieces_gives_the_rows_of_one_run_bit_for_bit() {
+    for integrator in ["seed-euler", "rk4", "dopri5"] {
+        let config = obj(&[("duration", 2.0.into()), ("integrator", integrator.into())]);
+        let (_, whole) = run(config.clone(), JsValue::UNDEFINED);
+        let mut sim = Simulator::new(Some(config)).unwrap();
+        sim.run_start().unwrap();
+        let mut calls = 0;
+        while !sim.run_more(333) {
+            calls += 1;
+            assert_eq!(sim.sample_count(), calls * 333);
+        }
+        assert_eq!(calls, 2001 / 333);
+        assert_eq!(bits(&sim.rows().to_vec()), bits(&whole), "{integrator}");
+        assert_eq!(sim.diverged_at(), None);
+    }
+}
+
+#[wasm_bindgen_test]
 fn a_stiff_set_up_under_rk4_is_told_to_try_the_adaptive_step_not_rk4() {
     let input = js_sys::Object::new();
     for (k, v) in [("m1", 0.001), ("m2", 1000.0)] {
