@@ -102,7 +102,8 @@ fn rk4_percent(config: &Config) -> Option<f64> {
 /// The warning for a finished (not diverged) run of `config`, or `None` within the limit.
 pub fn accuracy_warning(config: &Config, tracker: &BalanceTracker) -> Option<String> {
     let (worst, at_s) = tracker.worst_percent();
-    if !(worst.abs() > ACCURACY_LIMIT_PERCENT) {
+    // A NaN drift (a run with no energy to measure) is no warning either.
+    if worst.abs().is_nan() || worst.abs() <= ACCURACY_LIMIT_PERCENT {
         return None;
     }
     let verb = if worst > 0.0 { "added" } else { "lost" };
