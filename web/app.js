@@ -71,7 +71,9 @@ function start(wasm) {
     if (parts.length > 0) bar.value = Math.min(...parts);
     $('run-progress-label').textContent = parts.length ? `Computing the whole run: ${Math.round(100 * Math.min(...parts))} %` : '';
     // A preview is not the run: exports wait for the whole of it.
-    for (const id of ['export-csv', 'export-csv-b', 'export-png', 'export-gif']) $(id).disabled = parts.length > 0;
+    for (const id of ['export-csv', 'export-csv-b', 'export-png']) $(id).disabled = parts.length > 0;
+    // A GIF being encoded keeps its button disabled until export.js ends it.
+    if (parts.length > 0 || $('export-gif-cancel').hidden) $('export-gif').disabled = parts.length > 0;
   }
   const playback = { time: 0, playing: false, speed: 1, lastFrame: 0 };
   let runA = null;
