@@ -22,7 +22,7 @@ function errorLine(name) {
 function numberBox(field, id, labelled) {
   // A text box, not type="number": the page must see exactly what was typed ("1,5", "0x10")
   // to read it under the one number grammar (number-input.js) and say what is wrong.
-  const box = make('input', { id, type: 'text', autocomplete: 'off', spellcheck: 'false', 'aria-describedby': `${field.name}-error` });
+  const box = make('input', { id, type: 'text', class: 'number-box', autocomplete: 'off', spellcheck: 'false', 'aria-describedby': `${field.name}-error` });
   if (labelled) box.setAttribute('aria-labelledby', `${field.name}-label`);
   return box;
 }
