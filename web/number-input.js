@@ -55,21 +55,39 @@ export function rangeProblem(field, si) {
 
 /**
  * Reads the text of a box that shows `field` in display units. Returns `{ si }` for a number
- * inside the field's range, else `{ message }` describing the text: "m₁ (cart mass): enter
- * a number in kg", "… must be at most 1000 kg", "… write decimals with a point: 1.5".
+ * inside the field's range, else `{ problem }` describing the text: "enter a number in kg",
+ * "must be at most 1000 kg", "write decimals with a point: 1.5".
  */
 export function readShown(field, text) {
   const shown = parseNumber(text);
   if (shown === null) {
     const pointed = String(text).trim().replace(',', '.');
     if (/,/.test(text) && parseNumber(pointed) !== null) {
-      return { message: `${nameOf(field)}: write decimals with a point: ${pointed}` };
+      return { problem: `write decimals with a point: ${pointed}` };
     }
-    return { message: `${nameOf(field)}: enter a number in ${unitWord(field)}` };
+    return { problem: `enter a number in ${unitWord(field)}` };
   }
   const si = toSi(field, shown);
   const problem = rangeProblem(field, si);
-  return problem ? { message: `${nameOf(field)}: ${problem}` } : { si };
+  return problem ? { problem } : { si };
+}
+
+// A box's message beyond this many characters would take a third line beside a 390 px
+// screen's box, so it names the field by its symbol alone (its label is just above).
+const MESSAGE_CHARS = 72;
+
+/**
+ * "m₁ (cart mass): must be at most 1000 kg; the run still uses m₁ = 150 kg": `problem`
+ * with the field's name and the running value (SI `running`), shortened to fit two lines.
+ */
+export function boxMessage(field, problem, running) {
+  const value = describeValue(field, running);
+  const tries = [
+    `${nameOf(field)}: ${problem}; the run still uses ${value}`,
+    `${field.symbol}: ${problem}; the run still uses ${value}`,
+    `${field.symbol}: ${problem}; the run still uses ${value.slice(value.indexOf('=') + 2)}`,
+  ];
+  return tries.find((text) => text.length <= MESSAGE_CHARS) ?? tries[tries.length - 1];
 }
 
 /**
@@ -89,8 +107,8 @@ export function wireNumberBox(box, field, ctx) {
     clearTimeout(timer);
     timer = 0;
     const read = readShown(field, box.value);
-    if ('message' in read) {
-      ctx.setError(read.message + stillUses());
+    if ('problem' in read) {
+      ctx.setError(boxMessage(field, read.problem, ctx.running()));
       return;
     }
     if (read.si === ctx.running()) {

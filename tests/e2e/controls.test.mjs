@@ -172,18 +172,19 @@ test('sin and cos forcing give different trajectories (experiments 2 and 3)', as
 test('a refused typed value shows its message next to its control and keeps the last good run', async () => {
   const page = await open();
   try {
-    // Each message names the field and the bound the typed value breaks, in the box's unit.
+    // Each message names the field and the bound the typed value breaks, in the box's unit
+    // (by its symbol alone where the meaning would take a third line at 390 px).
     const cases = [
       ['m1-number', 'm1', '-1', 'm₁ (cart mass): must be more than 0 kg'],
       ['m2-number', 'm2', '', 'm₂ (pendulum mass): enter a number in kg'],
       ['l-number', 'l', '0', 'l (rod length): must be more than 0 m'],
       ['g-number', 'g', '1000', 'g (gravity): must be at most 100 m/s²'],
       ['amplitude-number', 'amplitude', '-3', 'A (force amplitude): must be at least 0 N'],
-      ['frequency-number', 'frequency', '500', 'ν (force frequency): must be at most 100 Hz'],
+      ['frequency-number', 'frequency', '500', 'ν: must be at most 100 Hz'],
       ['phase-number', 'phase', '720', 'φ (force phase): must be at most 360°'],
       ['theta0-number', 'theta0', '-1000', 'θ₀ (initial angle): must be at least −360°'],
-      ['x0-number', 'x0', '150', 'x₀ (initial position): must be at most 100 m'],
-      ['dt', 'dt', '0', 'Δt (time step): must be at least 0.00001 s'],
+      ['x0-number', 'x0', '150', 'x₀: must be at most 100 m'],
+      ['dt', 'dt', '0', 'Δt: must be at least 0.00001 s'],
       ['duration', 'duration', '-5', 'T (run length): must be more than 0 s'],
     ];
     for (const [id, field, typed, expected] of cases) {

@@ -84,7 +84,8 @@ test('messages describe the typed text in the box’s unit; 1,5 and 0x10 are ref
       ['NaN', 'm₁ (cart mass): enter a number in kg'],
       ['Infinity', 'm₁ (cart mass): enter a number in kg'],
       ['0x10', 'm₁ (cart mass): enter a number in kg'],
-      ['1,5', 'm₁ (cart mass): write decimals with a point: 1.5'],
+      // Too long with the meaning for two lines at 390 px: the symbol alone names the field.
+      ['1,5', 'm₁: write decimals with a point: 1.5'],
       ['1e309', 'm₁ (cart mass): must be at most 1000 kg'],
       ['9'.repeat(10_000), 'm₁ (cart mass): must be at most 1000 kg'],
       ['0', 'm₁ (cart mass): must be more than 0 kg'],
@@ -99,15 +100,22 @@ test('messages describe the typed text in the box’s unit; 1,5 and 0x10 are ref
     await enter(page, 'amplitude-number', '-1');
     assert.equal(await errorText(page, 'amplitude'), 'A (force amplitude): must be at least 0 N; the run still uses A = 2 N');
 
-    // At 390 px a message fits in two lines.
+    // At 390 px every number field's messages fit in two lines.
     await page.setViewportSize({ width: 390, height: 844 });
-    await enter(page, 'm1-number', '1e309');
-    for (const name of ['m1', 'phase']) {
-      const { height, line } = await page.evaluate((n) => {
-        const el = document.getElementById(`${n}-error`);
-        return { height: el.getBoundingClientRect().height, line: parseFloat(getComputedStyle(el).lineHeight) };
-      }, name);
-      assert.ok(height <= 2 * line + 1, `${name}'s message is ${height} px high, lines of ${line} px`);
+    const numeric = await page.evaluate(() =>
+      window.cartPendulum.fields().filter((f) => f.kind === 'number').map((f) => [f.name, f.slider ? `${f.name}-number` : f.name]),
+    );
+    for (const [name, id] of numeric) {
+      for (const typed of ['1e309', '-1e309', 'abc', '1,5']) {
+        await enter(page, id, typed);
+        const { height, line, text } = await page.evaluate((n) => {
+          const el = document.getElementById(`${n}-error`);
+          return { height: el.getBoundingClientRect().height, line: parseFloat(getComputedStyle(el).lineHeight), text: el.textContent };
+        }, name);
+        assert.ok(text.includes('the run still uses'), text);
+        assert.ok(height <= 2 * line + 1, `${name} = "${typed}": ${height} px high, lines of ${line} px: ${text}`);
+      }
+      await page.locator(`#${id}`).press('Escape');
     }
     assert.deepEqual(page.consoleErrors, []);
   } finally {
