@@ -1,7 +1,8 @@
 // The page: controls → config → a run (Rust/wasm) → plots, scene, readouts and instruments.
 import { wasmReady } from './boot.js';
 import { presets } from './pkg/cart_pendulum_wasm.js';
-import { runOf } from './run.js';
+import { startRun } from './long-run.js';
+import { shownSamples, firstOf } from './run.js';
 import { createPlots } from './plots.js';
 import { createControls } from './controls.js';
 import { createCompare } from './compare.js';
@@ -9,9 +10,12 @@ import { createSceneView } from './scene-view.js';
 import { wireDrag } from './drag.js';
 import { mountInstruments } from './instruments/index.js';
 import { initPermalink, registerComparePart } from './permalink.js';
+import { registerViewPart } from './view-link.js';
 import { initExport } from './export.js';
+import { pngFigures } from './plots-png.js';
 import { fieldTable } from './fields.js';
 import { liveWorkers } from './sweeps/pool.js';
+import { createAccuracyNote } from './accuracy.js';
 
 const DEG = 180 / Math.PI;
 // Wall-clock time one animation frame may advance; a tab coming back from the
@@ -22,17 +26,29 @@ const STEP_FRAME_S = 1 / 60;
 
 const $ = (id) => document.getElementById(id);
 
+/** Tells the link that the view (speed, Follow, playback time) changed. */
+const viewChanged = () => document.dispatchEvent(new CustomEvent('cartpendulum:view'));
+
+/** Run A as each redraw showed it (samples, partial?), for the long-run tests. */
+const runLog = [];
+
 /** How many times the plots have been redrawn, and when last (performance.now()). */
 const redrawn = { count: 0, at: 0 };
 
+/** `v` to `digits` decimals, never "-0.000": a tiny negative rounds to a plain zero. */
+function fixed(v, digits) {
+  const text = v.toFixed(digits);
+  return Number(text) === 0 ? (0).toFixed(digits) : text;
+}
+
 /** Shows a run's state in the readouts whose ids start with `prefix`. */
 function showReadouts(prefix, s) {
-  $(`${prefix}t`).textContent = s.t.toFixed(3);
-  $(`${prefix}x`).textContent = s.x.toFixed(3);
-  $(`${prefix}theta`).textContent = (s.theta * DEG).toFixed(1);
-  $(`${prefix}xdot`).textContent = s.xdot.toFixed(3);
-  $(`${prefix}thetadot`).textContent = (s.thetadot * DEG).toFixed(1);
-  $(`${prefix}f`).textContent = s.f.toFixed(3);
+  $(`${prefix}t`).textContent = fixed(s.t, 3);
+  $(`${prefix}x`).textContent = fixed(s.x, 3);
+  $(`${prefix}theta`).textContent = fixed(s.theta * DEG, 1);
+  $(`${prefix}xdot`).textContent = fixed(s.xdot, 3);
+  $(`${prefix}thetadot`).textContent = fixed(s.thetadot * DEG, 1);
+  $(`${prefix}f`).textContent = fixed(s.f, 3);
 }
 
 function showDivergence(message) {
@@ -44,12 +60,29 @@ function showDivergence(message) {
 /** Builds the page once the wasm is ready. */
 function start(wasm) {
   const presetList = presets();
+  // The long run in flight for A (long-run.js), and how far A's and B's have come (0–1).
+  let jobA = null;
+  const inFlight = { A: null, B: null };
+  /** Shows the progress of the long runs in flight; `fraction` null when `which` is done. */
+  function computing(which, fraction) {
+    inFlight[which] = fraction;
+    const parts = Object.values(inFlight).filter((f) => f !== null);
+    const bar = $('run-progress');
+    bar.hidden = parts.length === 0;
+    if (parts.length > 0) bar.value = Math.min(...parts);
+    $('run-progress-label').textContent = parts.length ? `Computing the whole run: ${Math.round(100 * Math.min(...parts))} %` : '';
+    // A preview is not the run: exports wait for the whole of it.
+    for (const id of ['export-csv', 'export-csv-b', 'export-png']) $(id).disabled = parts.length > 0;
+    // A GIF being encoded keeps its button disabled until export.js ends it.
+    if (parts.length > 0 || $('export-gif-cancel').hidden) $('export-gif').disabled = parts.length > 0;
+  }
   const playback = { time: 0, playing: false, speed: 1, lastFrame: 0 };
   let runA = null;
   let plotData = null;
 
   const plots = createPlots((t) => seek(t));
   const sceneView = createSceneView($('scene'), $('follow-cart'));
+  const accuracy = createAccuracyNote($('accuracy'));
   const instruments = mountInstruments($('instruments'), {
     seek: (t) => seek(t),
     plots,
@@ -58,6 +91,7 @@ function start(wasm) {
   });
   const compare = createCompare({
     runA: () => runA,
+    computing: (fraction) => computing('B', fraction),
     presets: presetList,
     loadConfig: (config) => applyConfig(config),
     showConfig: (config) => controls.show(config),
@@ -70,16 +104,37 @@ function start(wasm) {
       else simulate(candidate);
       markPreset();
     },
+    running: (name) => compare.editedConfig()[name],
   });
 
   // ---- runs ---------------------------------------------------------------------------
 
   /** Runs `candidate` as run A (B re-runs beside it). Throws the core's Error, keeping A. */
   function simulate(candidate) {
-    const run = runOf(candidate);
+    const started = startRun(candidate, {
+      done(run) {
+        jobA = null;
+        computing('A', null);
+        // The whole run of the same config: run B, computed from that config, stays.
+        install(run);
+      },
+      progress: (fraction) => computing('A', fraction),
+    });
+    jobA?.cancel();
+    jobA = started.job ?? null;
+    computing('A', jobA ? 0 : null);
     runA?.free();
-    runA = run;
+    runA = started.run;
     compare.rerun();
+    install(runA);
+  }
+
+  /** Shows run A (new, or the whole run after its first seconds) everywhere. */
+  function install(run) {
+    if (run !== runA) {
+      runA?.free();
+      runA = run;
+    }
     showDivergence(runA.divergenceMessage());
     const end = runA.lastTime;
     $('scrubber').max = String(end);
@@ -91,8 +146,12 @@ function start(wasm) {
   /** A or B changed: the plots, the scene's framing, the instruments, link and export follow. */
   function runsChanged() {
     const b = compare.runB();
-    plots.setRunB(b && { t: b.column('t'), x: b.column('x'), theta: b.column('theta', DEG), f: b.column('f') });
-    plotData = { t: runA.column('t'), x: runA.column('x'), theta: runA.column('theta', DEG), f: runA.column('f') };
+    // While one of the two is a preview (long-run.js), both plot the preview's span.
+    const nA = shownSamples(runA, b);
+    const nB = b && shownSamples(b, runA);
+    const columns = (run, n) => ({ t: firstOf(run.column('t'), n), x: firstOf(run.column('x'), n), theta: firstOf(run.column('theta', DEG), n), f: firstOf(run.column('f'), n) });
+    plots.setRunB(b && columns(b, nB));
+    plotData = columns(runA, nA);
     plots.setData(plotData.t, plotData.x, plotData.theta, plotData.f);
     // uPlot paints in a microtask that setData queues; this one runs after it, so it sees the
     // plots really redrawn. `cargo xtask bench` reads it through the test hook.
@@ -100,9 +159,12 @@ function start(wasm) {
       redrawn.count++;
       redrawn.at = performance.now();
     });
+    runLog.push({ samples: runA.samples, partial: runA.partial, m1: runA.config.m1, duration: runA.config.duration });
+    if (runLog.length > 50) runLog.shift();
     $('compare-legend').hidden = !b;
     $('readouts-b').hidden = !b;
     sceneView.setRuns(runA, b);
+    accuracy.update(runA, b);
     instruments.update(runA, b);
     render();
     document.dispatchEvent(new CustomEvent('cartpendulum:run'));
@@ -157,6 +219,7 @@ function start(wasm) {
 
   function setPlaying(playing) {
     playback.playing = playing;
+    if (!playing) viewChanged();
     $('play').textContent = playing ? 'Pause' : 'Play';
     $('play').setAttribute('aria-pressed', String(playing));
     if (playing) {
@@ -193,6 +256,7 @@ function start(wasm) {
   function seek(t) {
     playback.time = Math.min(Math.max(0, t), runA.lastTime);
     render();
+    viewChanged();
   }
 
   function wirePlayback() {
@@ -204,9 +268,13 @@ function start(wasm) {
     $('step').addEventListener('click', step);
     $('speed').addEventListener('change', () => {
       playback.speed = Number($('speed').value);
+      viewChanged();
     });
     $('scrubber').addEventListener('input', () => seek(Number($('scrubber').value)));
-    $('follow-cart').addEventListener('change', () => render());
+    $('follow-cart').addEventListener('change', () => {
+      render();
+      viewChanged();
+    });
     document.addEventListener('keydown', (event) => {
       if (event.code !== 'Space' && event.key !== ' ') return;
       const el = event.target;
@@ -262,6 +330,7 @@ function start(wasm) {
       fields: () => structuredClone(fieldTable()),
       redrawn: () => ({ ...redrawn }),
       liveSweepWorkers: () => liveWorkers(),
+      runLog: () => runLog.map((r) => ({ ...r })),
       plotData: () => ({ t: Array.from(plotData.t), x: Array.from(plotData.x), theta: Array.from(plotData.theta), f: Array.from(plotData.f) }),
       teaching: Object.freeze({
         compare: () => compare.snapshot(),
@@ -280,6 +349,8 @@ function start(wasm) {
             a: Array.from(u.data[1] ?? []),
           })),
         instrumentPlots: withFlush(() => instruments.plots()),
+        /** What "Plots as PNG" holds: each plot's caption and legend labels, in order. */
+        pngFigures: withFlush(() => pngFigures().map((f) => ({ title: f.title, legend: f.legend.map((e) => e.label), width: f.canvas.width, height: f.canvas.height }))),
         /** CSS pixels of run A's bob and hinge as drawn now: `{ bob: [px, py], pivot: [px, py] }`. */
         figurePixels: () => sceneView.figurePixels(runA),
       }),
@@ -307,6 +378,22 @@ function start(wasm) {
   });
   // A link's state wins; without one, the report's experiment 2 under RK4 (the page's default).
   registerComparePart(compare);
+  registerViewPart({
+    speeds: [...$('speed').options].map((o) => o.value),
+    speed: () => $('speed').value,
+    setSpeed(text) {
+      $('speed').value = text;
+      playback.speed = Number(text);
+    },
+    follow: () => $('follow-cart').checked,
+    setFollow(on) {
+      $('follow-cart').checked = on;
+      render();
+    },
+    time: () => playback.time,
+    seek: (t) => seek(t),
+    lastTime: () => runA.lastTime,
+  });
   const link = initPermalink({ apply: applyConfig, runA: () => runA });
   if (!link.restored) applyPreset(2);
   // The first scene is drawn; `cargo xtask bench` reads this against navigation start.
@@ -316,6 +403,7 @@ function start(wasm) {
     link.changed();
     exporter.refresh();
   });
+  document.addEventListener('cartpendulum:view', () => link.changed());
   new ResizeObserver(() => sceneView.drawAt(runA.stateAt(playback.time).t)).observe($('scene'));
   exposeTestHook();
   document.body.dataset.ready = 'true';

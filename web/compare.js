@@ -1,6 +1,7 @@
 // Compare mode: a second run B beside the page's run A. B is A's config plus the fields
 // changed while the controls edit B ("overrides"), so B follows every other change to A.
 import { runOf } from './run.js';
+import { startRun } from './long-run.js';
 import { fieldTable, describeValue } from './fields.js';
 
 const $ = (id) => document.getElementById(id);
@@ -21,13 +22,39 @@ function differences(config, base) {
  * (run B changed: redraw).
  */
 export function createCompare(ctx) {
-  const state = { on: false, editing: 'A', overrides: {}, run: null };
+  // `restoreIntegrator`: A's integrator before "Report's Euler vs RK4" put A on the report's
+  // Euler, given back when that comparison ends.
+  const state = { on: false, editing: 'A', overrides: {}, run: null, restoreIntegrator: null };
   const configA = () => ctx.runA().config;
   const configB = () => ({ ...configA(), ...state.overrides });
 
+  // B's long run in flight (long-run.js): its first seconds show while the rest is stepped.
+  let job = null;
+
   function setRun(run) {
+    job?.cancel();
+    job = null;
+    ctx.computing?.(null);
     state.run?.free();
     state.run = run;
+  }
+
+  /** Makes a run of `config` run B: at once, or its first seconds and the rest later. */
+  function startB(config) {
+    const started = startRun(config, {
+      done(run) {
+        job = null;
+        ctx.computing?.(null);
+        state.run?.free();
+        state.run = run;
+        ctx.changed();
+      },
+      progress: (fraction) => ctx.computing?.(fraction),
+    });
+    setRun(started.run);
+    job = started.job ?? null;
+    if (job) ctx.computing?.(0);
+    return started.run;
   }
 
   function showPanel() {
@@ -55,6 +82,10 @@ export function createCompare(ctx) {
   function setOn(on) {
     state.on = on;
     if (!on) state.overrides = {};
+    const restore = state.restoreIntegrator;
+    state.restoreIntegrator = null;
+    // Only if A is still where the comparison put it: a later choice of the user's stays.
+    if (!on && restore && configA().integrator === 'seed-euler') ctx.loadConfig({ ...configA(), integrator: restore });
     compare.rerun();
     ctx.changed();
     // A new run B is a copy of A; the next change the user makes is B's.
@@ -66,6 +97,7 @@ export function createCompare(ctx) {
     state.on = true;
     state.overrides = { ...overrides };
     state.editing = 'A';
+    state.restoreIntegrator = null;
     ctx.loadConfig(config);
     showPanel();
   }
@@ -78,7 +110,11 @@ export function createCompare(ctx) {
     radio.addEventListener('change', () => radio.checked && setEditing(radio.value));
   }
   $('compare-sin-cos').addEventListener('click', () => quick({ ...presetConfig(2), integrator: integrator() }, { waveform: 'cos' }));
-  $('compare-euler-rk4').addEventListener('click', () => quick({ ...configA(), integrator: 'seed-euler' }, { integrator: 'rk4' }));
+  $('compare-euler-rk4').addEventListener('click', () => {
+    const before = integrator();
+    quick({ ...configA(), integrator: 'seed-euler' }, { integrator: 'rk4' });
+    state.restoreIntegrator = before;
+  });
   $('compare-m2').addEventListener('click', () => quick({ ...presetConfig(4), m2: 0.3, integrator: integrator() }, { m2: 1 }));
   // A preset loads into A; the controls then show A, so they edit A.
   $('preset').addEventListener('change', () => state.editing === 'B' && setEditing('A'));
@@ -99,7 +135,7 @@ export function createCompare(ctx) {
         return;
       }
       try {
-        setRun(runOf(configB()));
+        startB(configB());
       } catch (error) {
         setRun(null);
         $('compare-error').textContent = `Run B cannot run: ${error?.message ?? error}`;
@@ -107,9 +143,9 @@ export function createCompare(ctx) {
     },
     /** Makes `candidate` run B (throws the core's Error, keeping B as it was). */
     setB(candidate) {
-      const run = runOf(candidate);
+      // startRun throws before anything changes, so a refused B keeps B as it was.
+      const run = startB(candidate);
       state.overrides = differences(run.config, configA());
-      setRun(run);
       $('compare-error').textContent = '';
       showPanel();
       ctx.changed();

@@ -21,10 +21,44 @@ export function runOf(config) {
   }
 }
 
+/** The finished run of a Simulator stepped to its end (see long-run.js). */
+export function runFrom(sim) {
+  return new Run(sim, sim.rows());
+}
+
+/**
+ * The first `seconds` of a run of `config`, shown while the whole run is computed: its rows
+ * stop early, but `config` is the whole run's, so links, controls and run B read the run the
+ * user asked for. `partial` is true.
+ */
+export function previewOf(config, seconds) {
+  const run = runOf({ ...config, duration: seconds });
+  run.config = { ...run.config, duration: config.duration };
+  run.partial = true;
+  return run;
+}
+
+/**
+ * How many samples of `run` to plot beside `other`: all of them, unless `other` is a preview
+ * still being computed and `run` is not, then only up to the preview's end, so the plots
+ * share one time span (and joining a preview's grid with a whole run's never happens).
+ */
+export function shownSamples(run, other) {
+  if (!other || !other.partial || run.partial) return run.samples;
+  return Math.min(run.samples, run.indexAt(other.lastTime) + 1);
+}
+
+/** The first `n` values of `column` (a view, not a copy). */
+export const firstOf = (column, n) => (column.length > n ? column.subarray(0, n) : column);
+
 class Run {
+  /** True for the first seconds of a run still being computed (`previewOf`). */
+  partial = false;
+
   #rows;
   #forces;
   #energies = null;
+  #balance = null;
   #reversals = null;
 
   constructor(sim, rows) {
@@ -123,6 +157,37 @@ class Run {
     return out;
   }
 
+  /**
+   * The energy balance error (E − W_f + W_d − E₀) over the run, in % of E₀, or of the run's
+   * largest E when it starts with (almost) none: `{ series, max, atTime, byE0 }`, `max` the
+   * signed value of largest size and `atTime` (s) when it is reached. Computed on first use.
+   */
+  energyBalance() {
+    this.#balance ??= this.#balanceOf();
+    return this.#balance;
+  }
+
+  #balanceOf() {
+    const n = this.samples;
+    const [e, wf, wd] = ['E', 'W_f', 'W_d'].map((c) => this.energyColumn(c));
+    let maxE = 0;
+    for (const v of e) maxE = Math.max(maxE, Math.abs(v));
+    const e0 = n > 0 ? e[0] : 0;
+    const byE0 = Math.abs(e0) >= 1e-3 * maxE && e0 !== 0;
+    const scale = byE0 ? Math.abs(e0) : maxE || 1;
+    const series = new Float64Array(n);
+    let max = 0;
+    let atTime = 0;
+    for (let i = 0; i < n; i++) {
+      series[i] = ((e[i] - wf[i] + wd[i] - e0) / scale) * 100;
+      if (Math.abs(series[i]) > Math.abs(max)) {
+        max = series[i];
+        atTime = this.t(i);
+      }
+    }
+    return { series, max, atTime, byE0 };
+  }
+
   /** Times (s) where the cart reverses direction, from the binding, computed on first use. */
   reversals() {
     this.#reversals ??= this.sim.reversals();
@@ -132,6 +197,11 @@ class Run {
   /** Equation (25)'s terms at sample `i`, as the binding's `dynamicsAt` lays them out. */
   dynamicsAt(i) {
     return this.sim.dynamicsAt(i);
+  }
+
+  /** When the run diverged (s), or undefined when it ran to the end. */
+  divergedAt() {
+    return this.sim.divergedAt();
   }
 
   /** The core's note on a diverged run, or undefined. */

@@ -1,9 +1,12 @@
 //! `cart-pendulum`: the command line. Each subcommand is a module (`simulate.rs`, …) that
 //! takes the shared set-up flags of `setup.rs` (a preset, then one flag per field-table row).
 
+mod accuracy;
 mod convergence;
 mod linearize;
 mod lqr;
+mod number;
+
 mod setup;
 mod simulate;
 mod sweep;

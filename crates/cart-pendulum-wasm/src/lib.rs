@@ -22,7 +22,7 @@
 //! sim.controlForces();           // Float64Array: the controller's part u (N), zeros without one
 //! sim.sampleCount();             // rows in the last run
 //! sim.divergedAt();              // number (s) or undefined
-//! sim.divergenceMessage();       // "the integrator diverged at t = … s; …" with advice, or undefined
+//! sim.divergenceMessage();       // "the RK4 integrator diverged at t = … s; lower Δt (now …) or choose …" or undefined
 //! sim.config();                  // the full resolved config, same shape as the input
 //! sim.scene();                   // Scene framed to the whole last run
 //! sim.drawFrame(ctx, i, cssWidth, cssHeight, devicePixelRatio); // draws sample i of the last run (its spring too)
@@ -101,10 +101,10 @@ pub use control::lqr;
 pub use output::{default_config, fields, integrators, limits, presets};
 pub use scene::{Scene, SceneGeometry};
 pub use simulator::{Simulator, DYNAMICS_LEN, ENERGY_ROW};
-pub use theory::{convergence, linearize, NEWTON_ROW, TERMS_ROW};
 pub use sweep::{
     linear_response_js, natural_frequencies, sweep_cells, sweep_measures, MAX_CELLS_PER_CALL,
 };
+pub use theory::{convergence, linearize, NEWTON_ROW, TERMS_ROW};
 
 use wasm_bindgen::prelude::*;
 
