@@ -418,6 +418,7 @@ fn random_config() -> impl Strategy<Value = Config> {
                 integrator: Integrator::ALL[i],
                 dt,
                 duration: 3.0,
+                ..Config::default()
             },
         )
 }
