@@ -17,7 +17,6 @@ use super::{ControlSettings, Controller};
 use crate::dynamics::Parameters;
 use crate::error::ConfigError;
 use crate::state::State;
-use crate::theory::linear::Equilibrium;
 
 /// A running controller.
 #[derive(Clone, Copy, Debug)]
@@ -124,7 +123,7 @@ impl ControlLoop {
         match (&self.swing_up, self.balancing) {
             (Some(law), false) => law.force_n(y, self.force_limit_n),
             _ => {
-                let s = [y.q.x, Equilibrium::Up.offset_rad(y.q.y), y.qdot.x, y.qdot.y];
+                let s = [y.q.x, super::upright_offset_rad(y.q.y), y.qdot.x, y.qdot.y];
                 self.lqr.force_n(&s, self.force_limit_n)
             }
         }

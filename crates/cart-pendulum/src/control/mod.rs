@@ -29,6 +29,17 @@ pub(crate) fn saturate(force_n: f64, limit_n: f64) -> f64 {
     force_n.max(-limit_n).min(limit_n)
 }
 
+/// `θ − π` wrapped to `(−π, π]`, as [`crate::Equilibrium::offset_rad`] gives it, without its
+/// `remainder` call when no wrapping is needed (the law runs at every integrator stage).
+pub(crate) fn upright_offset_rad(theta_rad: f64) -> f64 {
+    let d = theta_rad - core::f64::consts::PI;
+    if d > -core::f64::consts::PI && d <= core::f64::consts::PI {
+        d
+    } else {
+        crate::Equilibrium::Up.offset_rad(theta_rad)
+    }
+}
+
 /// Which feedback law pushes the cart.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Controller {

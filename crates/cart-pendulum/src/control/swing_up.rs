@@ -12,7 +12,6 @@
 
 use crate::dynamics::{CartPendulum, Parameters};
 use crate::state::State;
-use crate::theory::linear::Equilibrium;
 use glam::DVec2;
 
 /// The energy gain `κ` (dimensionless). Large, so the force sits at its limit while the
@@ -65,11 +64,11 @@ impl SwingUp {
 
 /// Whether `y` is inside the capture region, where LQR takes over.
 pub(crate) fn captured(y: &State) -> bool {
-    Equilibrium::Up.offset_rad(y.q.y).abs() <= CAPTURE_ANGLE_RAD
+    super::upright_offset_rad(y.q.y).abs() <= CAPTURE_ANGLE_RAD
         && y.qdot.y.abs() <= CAPTURE_RATE_RAD_S
 }
 
 /// Whether `y` has strayed so far that swing-up takes back over.
 pub(crate) fn released(y: &State) -> bool {
-    Equilibrium::Up.offset_rad(y.q.y).abs() > RELEASE_ANGLE_RAD
+    super::upright_offset_rad(y.q.y).abs() > RELEASE_ANGLE_RAD
 }
