@@ -1,6 +1,8 @@
 //! `cart-pendulum`: the command line. Each subcommand is a module (`simulate.rs`, …) that
 //! takes the shared set-up flags of `setup.rs` (a preset, then one flag per field-table row).
 
+mod convergence;
+mod linearize;
 mod lqr;
 mod setup;
 mod simulate;
@@ -22,6 +24,11 @@ enum Command {
     Simulate(simulate::SimulateArgs),
     /// Print the LQR gain K for the upright and the closed-loop eigenvalues as JSON.
     Lqr(lqr::LqrArgs),
+    /// Linearise about θ = 0 or θ = π and print A, B, the eigenvalues and the modes as JSON.
+    Linearize(linearize::LinearizeArgs),
+    /// Each integrator's end-of-run error against Dormand–Prince over Δt = 0.1 … 1e-4 s, as
+    /// CSV `integrator,dt,error_x,error_theta,energy_error`; fitted slopes on stderr.
+    Convergence(convergence::ConvergenceArgs),
 }
 
 /// Exit status for bad usage, as clap uses.
@@ -43,6 +50,8 @@ fn main() -> ExitCode {
     match cli.command {
         Command::Simulate(args) => simulate::run(&args),
         Command::Lqr(args) => lqr::run(&args),
+        Command::Linearize(args) => linearize::run(&args),
+        Command::Convergence(args) => convergence::run(&args),
     }
 }
 

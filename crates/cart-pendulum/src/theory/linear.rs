@@ -57,8 +57,10 @@ impl Equilibrium {
 
     /// `θ − θ_eq` wrapped to `(−π, π]`: the linear model's angle coordinate.
     pub fn offset_rad(self, theta_rad: f64) -> f64 {
-        let d = libm::remainder(theta_rad - self.theta_rad(), TAU);
-        // remainder gives [−π, π]; −π and π are the same angle, keep the upper end.
+        let d = theta_rad - self.theta_rad();
+        // Nearest multiple of 2π off (round is linked anyway; libm's remainder costs ~0.3 KB
+        // of wasm). This gives [−π, π]; −π and π are the same angle, keep the upper end.
+        let d = d - TAU * libm::round(d / TAU);
         if d <= -PI {
             d + TAU
         } else {
@@ -179,6 +181,8 @@ impl Linearization {
                 neg_minv_d[1].1,
             ],
         ];
+        // +0 turns the −0 of a zero stiffness or damping times −1 into a plain 0.
+        let a = a.map(|row| row.map(|v| v + 0.0));
         let characteristic = pencil.characteristic();
         Linearization {
             equilibrium,
@@ -208,32 +212,37 @@ impl Linearization {
     }
 
     /// The oscillatory modes (eigenvalue pairs with `Im λ > 0`), slowest first; at most two.
-    pub fn modes(&self) -> impl Iterator<Item = Mode> + '_ {
-        // Sorted by (re, im), so the `im > 0` members are one per pair; re-sort by frequency.
-        let mut modes = [None; 4];
-        let mut n = 0;
-        for z in self.eigenvalues.iter().filter(|z| z.im > 0.0) {
+    pub fn modes(&self) -> impl Iterator<Item = Mode> {
+        // Sorted by (re, im), so the `im > 0` members are one per pair.
+        let mut modes = [None; 2];
+        let pairs = self.eigenvalues.iter().filter(|z| z.im > 0.0);
+        for (slot, z) in modes.iter_mut().zip(pairs) {
             let natural = z.abs();
-            modes[n] = Some(Mode {
+            *slot = Some(Mode {
                 omega_rad_s: z.im,
                 natural_omega_rad_s: natural,
-                damping_ratio: -z.re / natural,
+                damping_ratio: -z.re / natural + 0.0,
                 period_s: TAU / z.im,
             });
-            n += 1;
         }
-        modes[..n].sort_unstable_by(|a, b| {
-            let key = |m: &Option<Mode>| m.map_or(f64::INFINITY, |m| m.omega_rad_s);
-            key(a).total_cmp(&key(b))
-        });
+        if let [Some(a), Some(b)] = modes {
+            if b.omega_rad_s < a.omega_rad_s {
+                modes = [Some(b), Some(a)];
+            }
+        }
         modes.into_iter().flatten()
     }
 
     /// The growth rate (1/s) of the fastest-growing motion: the largest positive real part of
-    /// an eigenvalue, or `None` when no eigenvalue lies in the right half-plane.
+    /// an eigenvalue, or `None` when none lies in the right half-plane by more than the
+    /// solver's resolution (1e-9 of its magnitude: a barely damped mode must not read as
+    /// unstable because of rounding).
     pub fn unstable_eigenvalue(&self) -> Option<f64> {
         // Sorted by real part, so the last is the largest.
-        let re = self.eigenvalues[3].re;
-        (re > 0.0).then_some(re)
+        let z = self.eigenvalues[3];
+        (z.re > UNSTABLE_RELATIVE_RE * z.abs()).then_some(z.re)
     }
 }
+
+/// A real part this small relative to its eigenvalue is rounding, not growth.
+const UNSTABLE_RELATIVE_RE: f64 = 1e-9;
