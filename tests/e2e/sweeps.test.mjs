@@ -43,7 +43,7 @@ test('every cell of a 16 × 16 map of experiment 2 is the sweep API’s row, and
   assert.ok(Math.abs(rows.at(-1)[1] - 2 * Math.PI) < 1e-12, String(rows.at(-1)[1]));
   // The same grid through the API, from the map's own ends and the run's config.
   const expected = await page.evaluate(async ([a0, a1, p0, p1]) => {
-    const api = await import('./pkg/cart_pendulum_wasm.js');
+    const api = await import('./pkg-lab/cart_pendulum_lab.js');
     const config = { ...window.cartPendulum.config(), integrator: 'rk4', dt: 0.005 };
     const axes = [
       { field: 'amplitude', start: a0, stop: a1, count: 17 },
@@ -103,7 +103,7 @@ test('the frequency response draws the binding’s linear prediction and marks t
   await page.click('#response-damping');
   await page.waitForFunction(() => window.cartPendulum.config().b_cart === 0.5);
   const shown = await page.evaluate(async () => {
-    const api = await import('./pkg/cart_pendulum_wasm.js');
+    const api = await import('./pkg-lab/cart_pendulum_lab.js');
     const u = window.cartPendulum.teaching.instrumentPlots().response;
     const nu = Float64Array.from(u.data[0]);
     const linear = api.linearResponse(window.cartPendulum.config(), nu);

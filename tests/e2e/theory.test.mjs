@@ -34,9 +34,9 @@ test('the linearisation shown is the API’s: the 1.2441 s hanging period, the u
   try {
     await page.waitForSelector('#linear-period-0');
     const api = await page.evaluate(async () => {
-      const m = await import('/pkg/cart_pendulum_wasm.js');
+      const m = await import('/pkg-lab/cart_pendulum_lab.js');
       const config = window.cartPendulum.config();
-      const r = window.cartPendulum.simulator.linearResponse('down');
+      const r = m.linearRun(config, 'down');
       return { down: m.linearize(config, 'down'), up: m.linearize(config, 'up'), maxDtheta: r.max_dtheta, maxDx: r.max_dx };
     });
     const period = await shown(page, '#linear-period-0');
@@ -89,12 +89,8 @@ test('the θ₀ sweep shows periods growing from 5° to 90°, each the API’s l
     }
     assert.ok(rows[0].ratio < 1.002 && rows[3].ratio > 1.2, JSON.stringify(rows));
     const api = await page.evaluate(async () => {
-      const m = await import('/pkg/cart_pendulum_wasm.js');
-      const sim = new m.Simulator({ ...window.cartPendulum.config(), theta0: (60 * Math.PI) / 180, xdot0: 0, thetadot0: 0, amplitude: 0 });
-      sim.run();
-      const r = sim.linearResponse('down');
-      sim.free();
-      return r;
+      const m = await import('/pkg-lab/cart_pendulum_lab.js');
+      return m.linearRun({ ...window.cartPendulum.config(), theta0: (60 * Math.PI) / 180, xdot0: 0, thetadot0: 0, amplitude: 0 }, 'down');
     });
     assert.equal(rows[2].period, api.period);
     close(rows[2].maxDtheta, api.max_dtheta * DEG, 1e-12);
@@ -113,10 +109,11 @@ test('Newton’s view shows the API’s forces at the playback time and a balanc
       s.dispatchEvent(new Event('input', { bubbles: true }));
     });
     await page.waitForFunction(() => Math.abs(window.cartPendulum.playbackTime() - 3.5) < 1e-9);
-    const api = await page.evaluate(() => {
+    const api = await page.evaluate(async () => {
+      const m = await import('/pkg-lab/cart_pendulum_lab.js');
       const cp = window.cartPendulum;
       const i = cp.state().index;
-      const rows = cp.simulator.newtonForces();
+      const rows = m.newtonForces(cp.config());
       return Array.from(rows.slice(i * 10, i * 10 + 10));
     });
     const T = await shown(page, '#newton-T');
@@ -141,9 +138,10 @@ test('the equation-(25) terms plot holds the API’s columns and names the large
       s.dispatchEvent(new Event('input', { bubbles: true }));
     });
     await page.waitForFunction(() => Math.abs(window.cartPendulum.playbackTime() - 2.25) < 1e-9);
-    const check = await page.evaluate(() => {
+    const check = await page.evaluate(async () => {
+      const m = await import('/pkg-lab/cart_pendulum_lab.js');
       const cp = window.cartPendulum;
-      const terms = cp.simulator.equationTerms();
+      const terms = m.equationTerms(cp.config());
       const i = cp.state().index;
       const stat = document.getElementById('terms-cart-at').dataset;
       return { length: terms.length, n: cp.simulator.sampleCount(), row: Array.from(terms.slice(i * 8, i * 8 + 3)), term: stat.term, value: Number(stat.value) };
@@ -168,7 +166,7 @@ test('the convergence lab shows the API’s slopes (≈ 1, 1, 4 on experiment 2)
       Object.fromEntries([...document.querySelectorAll('#convergence-slopes li')].map((li) => [li.dataset.integrator, Number(li.dataset.slope)])),
     );
     const api = await page.evaluate(async () => {
-      const m = await import('/pkg/cart_pendulum_wasm.js');
+      const m = await import('/pkg-lab/cart_pendulum_lab.js');
       return m.convergence(window.cartPendulum.config()).slopes;
     });
     for (const s of api) assert.equal(shownSlopes[s.integrator], s.slope);
@@ -192,7 +190,7 @@ test('a diverging integrator is listed as diverged with its step, as the API rep
     await page.locator('#convergence-run').click();
     await page.waitForFunction(() => document.getElementById('convergence-status').dataset.state === 'done');
     const api = await page.evaluate(async () => {
-      const m = await import('/pkg/cart_pendulum_wasm.js');
+      const m = await import('/pkg-lab/cart_pendulum_lab.js');
       return m.convergence(window.cartPendulum.config()).rows.filter((r) => r.diverged_at !== null);
     });
     assert.ok(api.length > 0, 'the stiff spring makes the coarse Euler runs diverge');
@@ -210,7 +208,10 @@ test('a diverging integrator is listed as diverged with its step, as the API rep
 test('the stroboscopic section counts the API’s states, one per forcing period', async () => {
   const page = await openReadyPage(browser());
   try {
-    const api = await page.evaluate(() => window.cartPendulum.simulator.stroboscope().length / 5);
+    const api = await page.evaluate(async () => {
+      const m = await import('/pkg-lab/cart_pendulum_lab.js');
+      return m.stroboscope(window.cartPendulum.config()).length / 5;
+    });
     const count = await page.evaluate(() => Number(document.getElementById('strobe-count').dataset.value));
     assert.equal(count, api);
     assert.equal(count, 11, 'ν = 0.5 Hz over 20 s: t = 0, 2, …, 20 s');

@@ -3,7 +3,7 @@
 // the fitted slope (the observed order) per integrator and the wall time per run. Every number
 // is the binding's `convergence()`. It takes a few hundred ms, so it runs on request.
 import uPlot from '../vendor/uPlot.esm.js';
-import { convergence } from '../pkg/cart_pendulum_wasm.js';
+import { convergence } from '../pkg-lab/cart_pendulum_lab.js';
 import { fmt, panel, element, axes, boxSize } from './kit.js';
 
 /** The plot's size: its box's width and a fixed height (the legend below would otherwise

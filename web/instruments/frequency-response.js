@@ -2,7 +2,7 @@
 // frequency, from a 1-D sweep of the current set-up, with the linearised system's
 // prediction and natural frequencies (both from the binding) drawn over them.
 import uPlot from '../vendor/uPlot.esm.js';
-import { linearResponse, naturalFrequencies } from '../pkg/cart_pendulum_wasm.js';
+import { linearResponse, naturalFrequencies } from '../pkg-lab/cart_pendulum_lab.js';
 import { panel, element, fmt, axes, line, boxSize } from './kit.js';
 import { startSweep, measures } from '../sweeps/session.js';
 import { sweepCsv, download, progressBar } from '../sweeps/export.js';

@@ -1,8 +1,8 @@
 // Linear vs nonlinear: the linearisation about the hanging position (and the upright's growth
 // rate), the linear model's θ(t) overlaid on the run's with their largest gaps, and a one-click
 // sweep of θ₀ over 5°, 20°, 60°, 90° showing how the period and the error grow. Every number
-// is the binding's: `linearize()`, `sim.linearResponse()`.
-import { linearize } from '../pkg/cart_pendulum_wasm.js';
+// is the binding's: `linearize()`, `linearRun()`.
+import { linearize, linearRun } from '../pkg-lab/cart_pendulum_lab.js';
 import { runOf } from '../run.js';
 import { fmt, panel, element, line, timePlot, overTime } from './kit.js';
 
@@ -72,7 +72,7 @@ function overlayOn(pagePlots, overlay, toggle) {
 
 /** `{ linear, response }` for `run` about the hanging position. */
 function analyse(run) {
-  return { down: linearize(run.config, 'down'), up: linearize(run.config, 'up'), response: run.sim.linearResponse('down') };
+  return { down: linearize(run.config, 'down'), up: linearize(run.config, 'up'), response: linearRun(run.config, 'down') };
 }
 
 function showModel(box, { down, up, response }) {
@@ -110,7 +110,7 @@ function sweep(config, table) {
   for (const deg of SWEEP_DEG) {
     const run = runOf({ ...config, theta0: deg / DEG, xdot0: 0, thetadot0: 0, amplitude: 0 });
     try {
-      const r = run.sim.linearResponse('down');
+      const r = linearRun(run.config, 'down');
       const row = body.insertRow();
       row.dataset.theta0 = String(deg);
       row.insertCell().textContent = `${deg}°`;

@@ -2,9 +2,10 @@
 // force balance f + (T sin θ − P cos θ) − b_cart ẋ − k x = m₁ẍ over the run, and every force
 // at the playback time. All numbers are the binding's `newtonForces()` (no csc θ: T comes
 // from the bob's equation along the rod, so it is defined at θ = 0 too).
+import { newtonForces } from '../pkg-lab/cart_pendulum_lab.js';
 import { fmt, panel, element, line, timePlot, overTime } from './kit.js';
 
-/** Numbers per sample of `sim.newtonForces()` and where each force sits in a row. */
+/** Numbers per sample of `newtonForces(config)` and where each force sits in a row. */
 const ROW = 10;
 const COL = { T: 0, P: 1, f: 2, rod: 3, damping: 4, spring: 5, m1a: 6 };
 /** The forces shown at the playback time, in reading order. */
@@ -65,7 +66,7 @@ export function create(container, ctx) {
     /** New runs: run A's forces over the run and the balance's largest residual. */
     update(a) {
       run = a;
-      rows = a.sim.newtonForces();
+      rows = newtonForces(a.config);
       const n = a.samples;
       const cols = [COL.T, COL.f, COL.rod, COL.m1a].map((c) => column(rows, c, n));
       plot.setData(overTime(a, cols, null, [], plot.width));

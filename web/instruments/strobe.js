@@ -1,6 +1,7 @@
 // The stroboscopic (Poincaré) section: run A's states at multiples of the forcing period
-// 1/ν, as dots in the (θ, θ̇) plane. From the binding's `sim.stroboscope()`; this file only
+// 1/ν, as dots in the (θ, θ̇) plane. From the binding's `stroboscope(config)`; this file only
 // scales the dots to the canvas.
+import { stroboscope } from '../pkg-lab/cart_pendulum_lab.js';
 import { fmt, panel, element } from './kit.js';
 
 const DEG = 180 / Math.PI;
@@ -60,7 +61,7 @@ export function create(container) {
   return {
     /** New runs: A's section. */
     update(a) {
-      points = a.sim.stroboscope();
+      points = stroboscope(a.config);
       const n = points.length / ROW;
       stat.textContent =
         a.config.frequency > 0

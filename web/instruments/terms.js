@@ -1,9 +1,10 @@
 // The terms of equation (25) over the run, τ = M q̈ + C (q̇ ⊙ q̇) + G, one plot per row, so
 // the student sees which term dominates when. Every number is the binding's
-// `equationTerms()`; at the playback time the largest term of each row is named.
+// `equationTerms(config)`; at the playback time the largest term of each row is named.
+import { equationTerms } from '../pkg-lab/cart_pendulum_lab.js';
 import { fmt, panel, element, line, timePlot, overTime } from './kit.js';
 
-/** Numbers per sample of `sim.equationTerms()`: [M q̈, C q̇², G, τ] of each row. */
+/** Numbers per sample of `equationTerms(config)`: [M q̈, C q̇², G, τ] of each row. */
 const ROW = 8;
 const TERMS = ['M q̈', 'C (q̇ ⊙ q̇)', 'G', 'τ'];
 const STROKES = ['#1971c2', '#e03131', '#2f9e44', '#495057'];
@@ -40,7 +41,7 @@ export function create(container, ctx) {
     /** New runs: run A's terms over the run. */
     update(a) {
       run = a;
-      data = a.sim.equationTerms();
+      data = equationTerms(a.config);
       const n = a.samples;
       for (const v of views) {
         const cols = TERMS.map((_, k) => {

@@ -1,7 +1,7 @@
 // Runs a sweep's cells in Web Workers (one per core, at most 8), or, where workers cannot
 // start (the single file opened from file://), on the main thread in short chunks. Jobs
 // are handed out in the order given, so a coarse pass comes back first.
-import { sweepCells } from '../pkg/cart_pendulum_wasm.js';
+import { sweepCells } from '../pkg-lab/cart_pendulum_lab.js';
 import { computeCells } from './cells.js';
 
 const MAX_WORKERS = 8;

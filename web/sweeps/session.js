@@ -1,6 +1,6 @@
 // One sweep being computed: its rows as they arrive, coarse to fine, and which computed
 // cell stands for each cell until that cell's own result comes.
-import { sweepCells, sweepMeasures } from '../pkg/cart_pendulum_wasm.js';
+import { sweepCells, sweepMeasures } from '../pkg-lab/cart_pendulum_lab.js';
 import { progressiveOrder } from './order.js';
 import { runSweep } from './pool.js';
 

@@ -1,6 +1,6 @@
 // Module worker for the sweeps (regime map, frequency response): runs the cells the page
-// sends through the same wasm the page uses, and posts each job's rows back.
-import init, { sweepCells } from '../pkg/cart_pendulum_wasm.js';
+// sends through the lab module the page uses too, and posts each job's rows back.
+import init, { sweepCells } from '../pkg-lab/cart_pendulum_lab.js';
 import { computeCells } from './cells.js';
 
 const ready = init();

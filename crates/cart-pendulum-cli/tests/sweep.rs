@@ -153,7 +153,7 @@ fn one_thread_and_two_threads_write_the_same_text() {
 
 #[test]
 fn the_committed_fixture_the_wasm_test_reads_is_what_the_cli_writes_today() {
-    // crates/cart-pendulum-wasm/tests/sweep.rs builds the same CSV from the JS sweep with
+    // crates/cart-pendulum-lab/tests/sweep.rs builds the same CSV from the JS sweep with
     // JavaScript's String(x); this file ties both to one text.
     let csv = stdout_of(&[
         "sweep",
@@ -166,7 +166,7 @@ fn the_committed_fixture_the_wasm_test_reads_is_what_the_cli_writes_today() {
         "--over",
         "phase=-3.141592653589793:3.141592653589793:4",
     ]);
-    let fixture = include_str!("../../cart-pendulum-wasm/tests/data/sweep_amplitude_phase.csv");
+    let fixture = include_str!("../../cart-pendulum-lab/tests/data/sweep_amplitude_phase.csv");
     assert_eq!(csv, fixture);
     // The fixture exercises the number forms where Rust's `{}` and JS's String(x) differ.
     assert!(fixture.contains("e-10,") && fixture.contains(",-3.141592653589793,"));

@@ -88,29 +88,32 @@
 //! the backing store as CSS size × devicePixelRatio and passes both, so lines stay crisp.
 #![warn(missing_docs)]
 
+/// Talc instead of dlmalloc: the same allocations in fewer bytes of module (see Cargo.toml).
+#[cfg(all(target_arch = "wasm32", not(target_feature = "atomics")))]
+#[global_allocator]
+static ALLOCATOR: talc::wasm::WasmDynamicTalc = talc::wasm::new_wasm_dynamic_allocator();
+
 mod control;
 mod input;
+mod js_value;
 mod output;
 mod scene;
 mod simulator;
-mod sweep;
 mod text;
-mod theory;
 
 pub use control::lqr;
 pub use output::{default_config, fields, integrators, limits, presets};
 pub use scene::{Scene, SceneGeometry};
 pub use simulator::{Simulator, DYNAMICS_LEN, ENERGY_ROW};
-pub use sweep::{
-    linear_response_js, natural_frequencies, sweep_cells, sweep_measures, MAX_CELLS_PER_CALL,
-};
-pub use theory::{convergence, linearize, NEWTON_ROW, TERMS_ROW};
 
 use wasm_bindgen::prelude::*;
 
-/// Installs the panic hook once, when the module is instantiated.
+/// Installs the panic hook once, when the module is instantiated (debug builds only).
 #[wasm_bindgen(start)]
 fn start() {
-    // A panic would be a bug (user input never panics); this makes its message visible.
+    // A panic would be a bug (user input never panics); in a debug build this makes its
+    // message visible. The release build aborts with a bare trap instead: the hook links
+    // the panic message's formatting, ~2 KB of the 48 KiB budget.
+    #[cfg(debug_assertions)]
     console_error_panic_hook::set_once();
 }

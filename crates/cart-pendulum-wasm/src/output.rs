@@ -5,12 +5,7 @@ use cart_pendulum::{experiment, field, Choice, Config, Field, FieldKind, FieldRa
 use serde::ser::{Serialize, SerializeStruct, Serializer};
 use wasm_bindgen::prelude::*;
 
-/// `value` as a JS value: structs become plain objects, `None` becomes `null`.
-pub(crate) fn to_js(value: &impl Serialize) -> JsValue {
-    let serializer = serde_wasm_bindgen::Serializer::new().serialize_missing_as_null(true);
-    // Every value here is strings, numbers, options and structs, which cannot fail to convert.
-    value.serialize(&serializer).unwrap_or(JsValue::UNDEFINED)
-}
+pub(crate) use crate::js_value::to_js;
 
 /// A config as JS sees it: one key per row of the field table, as the constructor takes it.
 struct ConfigView<'a>(&'a Config);

@@ -10,7 +10,6 @@ use web_sys::CanvasRenderingContext2d;
 
 mod control;
 mod instruments;
-mod theory;
 pub use instruments::{DYNAMICS_LEN, ENERGY_ROW};
 
 /// Numbers per row: `t, x, θ, ẋ, θ̇`.

@@ -7,7 +7,7 @@
 // SITE is the built site (web/ plus pkg/, pkg-gif/, vendor/), ENTRY the page's module
 // script relative to it (index.html's <script type="module" src>). What differs from the
 // served page, and why:
-// - both wasm-bindgen glues (pkg/, pkg-gif/) get a default export that instantiates the
+// - the wasm-bindgen glues (pkg/, pkg-gif/, pkg-lab/) get a default export that instantiates the
 //   wasm from bytes inlined by esbuild's binary loader, since fetch() cannot read a file;
 // - the GIF encoder runs on the main thread (gif-on-main-thread.js), since a worker cannot
 //   load from file:// either.
@@ -25,7 +25,7 @@ const siteDir = resolve(site);
 const gifOnMainThread = fileURLToPath(new URL('gif-on-main-thread.js', import.meta.url));
 
 // wasm-bindgen's `--target web` glue, by its file name; its wasm is `<name>_bg.wasm`.
-const GLUE = /[/\\]cart_pendulum_(wasm|gif)\.js$/;
+const GLUE = /[/\\]cart_pendulum_(wasm|gif|lab)\.js$/;
 const INLINED = 'inlined-wasm';
 
 const singleFile = {

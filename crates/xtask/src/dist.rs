@@ -37,6 +37,7 @@ type Step = (&'static str, fn(&Build) -> Result<()>);
 const STEPS: &[Step] = &[
     ("build wasm package (wasm-pack)", build_wasm),
     ("build GIF encoder package (wasm-pack)", build_gif_wasm),
+    ("build lab package (wasm-pack)", build_lab_wasm),
     ("copy web/", copy_web),
     ("copy vendored uPlot", copy_vendor),
     ("check wasm size", check_wasm_size),
@@ -48,6 +49,12 @@ pub const GIF_WASM_GZIP_LIMIT: u64 = 64 * 1024;
 
 /// Path, inside the site, of the GIF encoder's optimised module.
 pub const GIF_WASM_FILE: &str = "pkg-gif/cart_pendulum_gif_bg.wasm";
+
+/// Budget for the gzipped lab module (theory lab and sweeps), the main module's own budget.
+pub const LAB_WASM_GZIP_LIMIT: u64 = 48 * 1024;
+
+/// Path, inside the site, of the lab's optimised module.
+pub const LAB_WASM_FILE: &str = "pkg-lab/cart_pendulum_lab_bg.wasm";
 
 /// The one-file page, inside the site.
 pub const SINGLE_FILE: &str = "cart-pendulum.html";
@@ -99,6 +106,10 @@ fn build_wasm(b: &Build) -> Result<()> {
         bail!("crates/cart-pendulum-wasm is missing: there is no page without it");
     }
     wasm_pack(b.repo, &b.repo.wasm_crate(), &b.out.join("pkg"))
+}
+
+fn build_lab_wasm(b: &Build) -> Result<()> {
+    wasm_pack(b.repo, &b.repo.lab_crate(), &b.out.join("pkg-lab"))
 }
 
 fn build_gif_wasm(b: &Build) -> Result<()> {
@@ -189,7 +200,8 @@ pub fn gzip_len(bytes: &[u8]) -> Result<u64> {
 
 fn check_wasm_size(b: &Build) -> Result<()> {
     check_size(&b.out, WASM_FILE, WASM_GZIP_LIMIT)?;
-    check_size(&b.out, GIF_WASM_FILE, GIF_WASM_GZIP_LIMIT)
+    check_size(&b.out, GIF_WASM_FILE, GIF_WASM_GZIP_LIMIT)?;
+    check_size(&b.out, LAB_WASM_FILE, LAB_WASM_GZIP_LIMIT)
 }
 
 fn check_size(site: &Path, file: &str, limit: u64) -> Result<()> {

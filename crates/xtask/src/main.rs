@@ -91,7 +91,13 @@ impl Repo {
         vec![
             ("cart-pendulum-wasm", self.wasm_crate()),
             ("cart-pendulum-gif", self.gif_crate()),
+            ("cart-pendulum-lab", self.lab_crate()),
         ]
+    }
+
+    /// The lab crate: the theory lab and the sweeps, a second wasm module beside the main one.
+    pub fn lab_crate(&self) -> PathBuf {
+        self.root.join("crates/cart-pendulum-lab")
     }
 
     /// The GIF encoder crate, a second wasm module the page loads only to export a GIF.

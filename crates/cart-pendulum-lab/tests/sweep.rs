@@ -6,9 +6,8 @@
 use cart_pendulum::{
     linear_response, natural_frequencies_hz, Axis, Config, Grid, Measure, Parameters,
 };
-use cart_pendulum_wasm::{
-    linear_response_js, natural_frequencies, sweep_cells, sweep_measures, Simulator,
-};
+use cart_pendulum_lab::{linear_response_js, natural_frequencies, sweep_cells, sweep_measures};
+use cart_pendulum_wasm::Simulator;
 use js_sys::{Array, Object, Reflect};
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;

@@ -7,7 +7,10 @@ use cart_pendulum::{
     AmplitudeRow, CartPendulum, Config, EquationTerms, Equilibrium, Forcing, LinearDifference,
     LinearResponse, Linearization, NewtonForces, Stroboscope, AMPLITUDE_DEMO_THETA0_RAD,
 };
-use cart_pendulum_wasm::{convergence, linearize, Simulator, NEWTON_ROW, TERMS_ROW};
+use cart_pendulum_lab::{
+    convergence, equation_terms, linear_run, linearize, newton_forces, stroboscope, NEWTON_ROW,
+    TERMS_ROW,
+};
 use js_sys::{Array, Float64Array, Object, Reflect};
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
@@ -51,13 +54,6 @@ fn floats(v: &JsValue) -> Vec<f64> {
 
 fn bits(v: &[f64]) -> Vec<u64> {
     v.iter().map(|x| x.to_bits()).collect()
-}
-
-/// A `Simulator` for `config` after its run.
-fn ran(config: JsValue) -> Simulator {
-    let mut sim = Simulator::new(Some(config)).unwrap();
-    sim.run(None).unwrap();
-    sim
 }
 
 fn error_field(e: JsValue) -> String {
@@ -142,10 +138,9 @@ fn a_bad_equilibrium_name_or_config_throws_an_error_naming_the_field() {
     assert_eq!(error_field(convergence(bad).unwrap_err()), "m1");
     let typo = obj(&[("k_sprung", 1.0.into())]);
     assert_eq!(error_field(convergence(typo).unwrap_err()), "k_sprung");
-    let sim = ran(JsValue::UNDEFINED);
     for about in [JsValue::from_str("upright"), JsValue::NULL] {
         assert_eq!(
-            error_field(sim.linear_response(about).unwrap_err()),
+            error_field(linear_run(JsValue::UNDEFINED, about).unwrap_err()),
             "about"
         );
     }
@@ -154,7 +149,7 @@ fn a_bad_equilibrium_name_or_config_throws_an_error_naming_the_field() {
 #[wasm_bindgen_test]
 fn the_linear_response_and_its_largest_difference_equal_the_cores() {
     let (js, config) = busy();
-    let out = ran(js).linear_response("down".into()).unwrap();
+    let out = linear_run(js, "down".into()).unwrap();
     let expected: Vec<f64> = LinearResponse::new(&config, Equilibrium::Down)
         .unwrap()
         .flat_map(|s| s.to_row())
@@ -187,7 +182,7 @@ fn the_linear_response_from_5_20_60_and_90_degrees_gives_the_cores_periods_and_g
             ("duration", 10.0.into()),
             ("theta0", theta0.into()),
         ]);
-        let out = ran(js).linear_response("down".into()).unwrap();
+        let out = linear_run(js, "down".into()).unwrap();
         let core = AmplitudeRow::of(&config, theta0).unwrap();
         assert_eq!(opt(&out, "period"), core.period_s);
         assert_eq!(opt(&out, "linear_period"), core.linear_period_s);
@@ -222,9 +217,8 @@ fn newtons_forces_and_the_terms_of_equation_25_are_the_cores_rows_per_sample() {
     let samples = config.steps() + 1;
     assert_eq!(newton.len(), samples * NEWTON_ROW);
     assert_eq!(terms.len(), samples * TERMS_ROW);
-    let sim = ran(js);
-    assert_eq!(bits(&sim.newton_forces()), bits(&newton));
-    assert_eq!(bits(&sim.equation_terms()), bits(&terms));
+    assert_eq!(bits(&newton_forces(js.clone()).unwrap()), bits(&newton));
+    assert_eq!(bits(&equation_terms(js).unwrap()), bits(&terms));
 }
 
 #[wasm_bindgen_test]
@@ -243,9 +237,9 @@ fn the_stroboscopic_section_is_the_cores_and_empty_without_a_forcing_frequency()
         strobe.push(s, |p| expected.extend_from_slice(&p.to_row()));
     }
     assert_eq!(expected.len(), 7 * 5);
-    assert_eq!(bits(&ran(js).stroboscope()), bits(&expected));
+    assert_eq!(bits(&stroboscope(js).unwrap()), bits(&expected));
     let still = obj(&[("frequency", 0.0.into())]);
-    assert!(ran(still).stroboscope().is_empty());
+    assert!(stroboscope(still).unwrap().is_empty());
 }
 
 #[wasm_bindgen_test]
