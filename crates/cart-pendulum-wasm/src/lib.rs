@@ -89,7 +89,11 @@
 #![warn(missing_docs)]
 
 /// Talc instead of dlmalloc: the same allocations in fewer bytes of module (see Cargo.toml).
-#[cfg(all(target_arch = "wasm32", not(target_feature = "atomics")))]
+#[cfg(all(
+    feature = "allocator",
+    target_arch = "wasm32",
+    not(target_feature = "atomics")
+))]
 #[global_allocator]
 static ALLOCATOR: talc::wasm::WasmDynamicTalc = talc::wasm::new_wasm_dynamic_allocator();
 
