@@ -8,23 +8,15 @@ use cart_pendulum::{
 };
 use cart_pendulum_lab::{linear_response_js, natural_frequencies, sweep_cells, sweep_measures};
 use cart_pendulum_wasm::Simulator;
-use js_sys::{Array, Object, Reflect};
+use js_sys::Array;
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
 
 wasm_bindgen_test_configure!(run_in_browser);
 
-fn obj(fields: &[(&str, JsValue)]) -> JsValue {
-    let o = Object::new();
-    for (k, v) in fields {
-        Reflect::set(&o, &JsValue::from_str(k), v).unwrap();
-    }
-    o.into()
-}
-
-fn get(o: &JsValue, key: &str) -> JsValue {
-    Reflect::get(o, &JsValue::from_str(key)).unwrap()
-}
+#[path = "../../cart-pendulum-wasm/tests/common/mod.rs"]
+mod common;
+use common::{bits, get, obj};
 
 fn axis(field: &str, start: f64, stop: f64, count: f64) -> JsValue {
     obj(&[
@@ -65,10 +57,6 @@ fn fixture_grid_core() -> Grid {
         ],
     )
     .unwrap()
-}
-
-fn bits(v: &[f64]) -> Vec<u64> {
-    v.iter().map(|x| x.to_bits()).collect()
 }
 
 /// `value` as JavaScript's `String(value)` writes it.

@@ -11,29 +11,15 @@ use cart_pendulum_lab::{
     convergence, equation_terms, linear_run, linearize, newton_forces, stroboscope, NEWTON_ROW,
     TERMS_ROW,
 };
-use js_sys::{Array, Float64Array, Object, Reflect};
+use js_sys::Array;
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
 
 wasm_bindgen_test_configure!(run_in_browser);
 
-fn obj(fields: &[(&str, JsValue)]) -> JsValue {
-    let o = Object::new();
-    for (k, v) in fields {
-        Reflect::set(&o, &JsValue::from_str(k), v).unwrap();
-    }
-    o.into()
-}
-
-fn get(o: &JsValue, key: &str) -> JsValue {
-    Reflect::get(o, &JsValue::from_str(key)).unwrap()
-}
-
-fn num(o: &JsValue, key: &str) -> f64 {
-    get(o, key)
-        .as_f64()
-        .unwrap_or_else(|| panic!("{key} is not a number"))
-}
+#[path = "../../cart-pendulum-wasm/tests/common/mod.rs"]
+mod common;
+use common::{bits, floats, get, num, obj};
 
 /// A number or `null`, as `Option`.
 fn opt(o: &JsValue, key: &str) -> Option<f64> {
@@ -44,16 +30,6 @@ fn opt(o: &JsValue, key: &str) -> Option<f64> {
 
 fn numbers(v: &JsValue) -> Vec<f64> {
     Array::from(v).iter().map(|x| x.as_f64().unwrap()).collect()
-}
-
-fn floats(v: &JsValue) -> Vec<f64> {
-    v.dyn_ref::<Float64Array>()
-        .expect("a Float64Array")
-        .to_vec()
-}
-
-fn bits(v: &[f64]) -> Vec<u64> {
-    v.iter().map(|x| x.to_bits()).collect()
 }
 
 fn error_field(e: JsValue) -> String {

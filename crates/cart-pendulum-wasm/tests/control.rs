@@ -4,33 +4,14 @@
 
 use cart_pendulum::{Config, Controller, Forcing, State};
 use cart_pendulum_wasm::{lqr, Simulator};
-use js_sys::{Array, Float64Array, Object, Reflect};
+use js_sys::{Array, Reflect};
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
 
 wasm_bindgen_test_configure!(run_in_browser);
 
-fn obj(fields: &[(&str, JsValue)]) -> JsValue {
-    let o = Object::new();
-    for (k, v) in fields {
-        Reflect::set(&o, &JsValue::from_str(k), v).unwrap();
-    }
-    o.into()
-}
-
-fn get(o: &JsValue, key: &str) -> JsValue {
-    Reflect::get(o, &JsValue::from_str(key)).unwrap()
-}
-
-fn floats(v: &JsValue) -> Vec<f64> {
-    v.dyn_ref::<Float64Array>()
-        .expect("a Float64Array")
-        .to_vec()
-}
-
-fn bits(v: &[f64]) -> Vec<u64> {
-    v.iter().map(|x| x.to_bits()).collect()
-}
+mod common;
+use common::{bits, floats, get, obj};
 
 /// The thrown `Error`'s `field` and message.
 fn error_of(e: JsValue) -> (String, String) {

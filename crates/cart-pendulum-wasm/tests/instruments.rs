@@ -7,19 +7,13 @@
 
 use cart_pendulum::{experiment, CartPendulum, Config, DVec2, Integrator, ReversalCounter, State};
 use cart_pendulum_wasm::{Simulator, DYNAMICS_LEN, ENERGY_ROW};
-use js_sys::{Object, Reflect};
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
 
 wasm_bindgen_test_configure!(run_in_browser);
 
-fn obj(fields: &[(&str, JsValue)]) -> JsValue {
-    let o = Object::new();
-    for (k, v) in fields {
-        Reflect::set(&o, &JsValue::from_str(k), v).unwrap();
-    }
-    o.into()
-}
+mod common;
+use common::obj;
 
 /// Experiment `n` as the JS config object the page would pass, under `integrator`.
 fn preset(n: u8, integrator: &str, extra: &[(&str, JsValue)]) -> (Simulator, Config) {

@@ -8,40 +8,15 @@ use cart_pendulum::{experiment, Config, Integrator, Waveform};
 use cart_pendulum_wasm::{
     default_config, fields, integrators, limits, presets, Scene, SceneGeometry, Simulator,
 };
-use js_sys::{Array, Object, Reflect};
+use js_sys::{Array, Object};
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 wasm_bindgen_test_configure!(run_in_browser);
 
-fn obj(fields: &[(&str, JsValue)]) -> JsValue {
-    let o = Object::new();
-    for (k, v) in fields {
-        Reflect::set(&o, &JsValue::from_str(k), v).unwrap();
-    }
-    o.into()
-}
-
-fn get(o: &JsValue, key: &str) -> JsValue {
-    Reflect::get(o, &JsValue::from_str(key)).unwrap()
-}
-
-fn num(o: &JsValue, key: &str) -> f64 {
-    get(o, key)
-        .as_f64()
-        .unwrap_or_else(|| panic!("{key} is not a number"))
-}
-
-fn text(o: &JsValue, key: &str) -> String {
-    get(o, key)
-        .as_string()
-        .unwrap_or_else(|| panic!("{key} is not a string"))
-}
-
-fn bits(v: &[f64]) -> Vec<u64> {
-    v.iter().map(|x| x.to_bits()).collect()
-}
+mod common;
+use common::{bits, get, num, obj, text};
 
 /// The rows the native core writes for `config`, and where it diverged.
 fn core_rows(config: &Config) -> (Vec<f64>, Option<f64>) {
